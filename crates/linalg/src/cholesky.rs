@@ -11,6 +11,7 @@ use faer::sparse::linalg::cholesky::{
 use faer::{Conj, MatMut, Par, Side};
 
 use crate::sym_sparse::LowerStructure;
+use crate::trisolve::TriStructure;
 use crate::{Ldlt, LinalgError, SymSparse};
 
 /// Parallelism used for factorisations and multi-column solves (faer's global setting, rayon
@@ -66,6 +67,9 @@ pub(crate) fn mem_buffer(req: faer::dyn_stack::StackReq) -> Result<MemBuffer, Li
 pub struct SymbolicCholesky {
     pub(crate) inner: Arc<FaerSymbolic<usize>>,
     pub(crate) structure: Arc<LowerStructure>,
+    /// relabelled factor pattern of the interleaved two-thread solve (built on first use;
+    /// `None` for a supernodal factor)
+    tri: Arc<std::sync::OnceLock<Option<Arc<TriStructure>>>>,
 }
 
 impl SymbolicCholesky {
@@ -81,6 +85,7 @@ impl SymbolicCholesky {
         Ok(SymbolicCholesky {
             inner: Arc::new(inner),
             structure: Arc::clone(&a.structure),
+            tri: Arc::default(),
         })
     }
 
@@ -108,6 +113,19 @@ impl SymbolicCholesky {
         } else {
             Err(LinalgError::PatternMismatch)
         }
+    }
+
+    /// The factor pattern relabelled for [`crate::trisolve`] (simplicial factors only).
+    pub(crate) fn tri_structure(&self) -> Option<Arc<TriStructure>> {
+        self.tri
+            .get_or_init(|| match self.inner.raw() {
+                faer::sparse::linalg::cholesky::SymbolicCholeskyRaw::Simplicial(s) => {
+                    let inv = self.inner.perm().map(|p| p.arrays().1);
+                    TriStructure::new(s.col_ptr(), s.row_idx(), inv).map(Arc::new)
+                }
+                faer::sparse::linalg::cholesky::SymbolicCholeskyRaw::Supernodal(_) => None,
+            })
+            .clone()
     }
 
     /// Original (unpermuted) equation of elimination step `k`.

@@ -6,6 +6,7 @@ use faer::sparse::linalg::cholesky::{supernodal, LdltRef, SymbolicCholeskyRaw};
 use faer::{Conj, MatMut, Side};
 
 use crate::cholesky::{mem_buffer, par, solve_par, with_solve_scratch};
+use crate::trisolve::{Row4, TriFactor};
 use crate::{LinalgError, SymSparse, SymbolicCholesky};
 
 /// Relative size below which a pivot counts as zero in [`Ldlt::inertia`]:
@@ -43,6 +44,42 @@ pub struct Ldlt {
     pivots: Vec<f64>,
     /// original diagonal a_kk in elimination order
     diag_perm: Vec<f64>,
+    /// the factor in the order of the interleaved two-thread solve (built on first solve:
+    /// the factorisations of Sturm counts are never solved with)
+    tri: std::sync::OnceLock<Option<TriFactor>>,
+}
+
+/// Direction of the data exchange of [`Ldlt::solve_interleaved`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Phase {
+    /// right-hand sides into the buffer
+    Load,
+    /// solutions out of the buffer
+    Store,
+}
+
+/// Column `c` of a column-major matrix as a slice.
+fn col<'a>(m: faer::MatRef<'a, f64>, c: usize) -> &'a [f64] {
+    m.col(c)
+        .try_as_col_major()
+        .expect("column-major")
+        .as_slice()
+}
+
+thread_local! {
+    /// Interleaved solve buffer of this thread (a fresh `n × 4` buffer per solve costs page
+    /// faults comparable to the solve at 600k DOF).
+    static ROW4_SCRATCH: std::cell::RefCell<Vec<Row4>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Run `f` with a zeroed interleaved buffer of length `n`.
+pub(crate) fn with_row4_scratch<R>(n: usize, f: impl FnOnce(&mut [Row4]) -> R) -> R {
+    let mut buf = ROW4_SCRATCH.with(|c| std::mem::take(&mut *c.borrow_mut()));
+    buf.clear();
+    buf.resize(n, [0.0; 4]);
+    let r = f(&mut buf);
+    ROW4_SCRATCH.with(|c| *c.borrow_mut() = buf);
+    r
 }
 
 impl Ldlt {
@@ -112,6 +149,7 @@ impl Ldlt {
             values,
             pivots,
             diag_perm,
+            tri: std::sync::OnceLock::new(),
         };
         if let Some(k) = out.pivots.iter().position(|d| !d.is_finite()) {
             return Err(LinalgError::Singular {
@@ -178,10 +216,79 @@ impl Ldlt {
         self.solve_many_in_place(rhs, 1);
     }
 
+    /// The factor for the interleaved solve of [`crate::trisolve`] (simplicial factors).
+    pub(crate) fn tri(&self) -> Option<&TriFactor> {
+        self.tri
+            .get_or_init(|| {
+                self.symbolic
+                    .tri_structure()
+                    .map(|st| st.factor(&self.values))
+            })
+            .as_ref()
+    }
+
+    /// Solve for `k` right-hand sides, four at a time, with the interleaved solver of
+    /// [`crate::trisolve`]: `io(Phase::Load, c0, w, buf, pos)` puts columns `c0..c0 + w` into
+    /// the zeroed buffer (`buf[pos[i]][q]` = entry `i` of column `c0 + q`), `Phase::Store`
+    /// reads the solutions back the same way. Returns false (and does nothing) for a
+    /// supernodal factor.
+    pub(crate) fn solve_interleaved(
+        &self,
+        k: usize,
+        mut io: impl FnMut(Phase, usize, usize, &mut [Row4], &[u32]),
+    ) -> bool {
+        let Some(t) = self.tri() else {
+            return false;
+        };
+        let pos = t.positions();
+        with_row4_scratch(self.n(), |buf| {
+            for c0 in (0..k).step_by(4) {
+                let w = (k - c0).min(4);
+                if c0 > 0 {
+                    buf.fill([0.0; 4]);
+                }
+                io(Phase::Load, c0, w, buf, pos);
+                t.solve4(buf);
+                io(Phase::Store, c0, w, buf, pos);
+            }
+        });
+        true
+    }
+
     /// Solve in place for the columns of a faer matrix (crate-internal, any column stride).
-    pub(crate) fn solve_mat(&self, rhs: MatMut<'_, f64>) {
+    pub(crate) fn solve_mat(&self, mut rhs: MatMut<'_, f64>) {
         assert_eq!(rhs.nrows(), self.n(), "Ldlt::solve_mat: wrong row count");
         if rhs.ncols() == 0 || rhs.nrows() == 0 {
+            return;
+        }
+        let k = rhs.ncols();
+        let done = self.solve_interleaved(k, |phase, c0, w, buf, pos| match phase {
+            Phase::Load => {
+                let cols: Vec<&[f64]> = (c0..c0 + w).map(|c| col(rhs.as_ref(), c)).collect();
+                for (i, &p) in pos.iter().enumerate() {
+                    let r = &mut buf[p as usize];
+                    for (q, cq) in cols.iter().enumerate() {
+                        r[q] = cq[i];
+                    }
+                }
+            }
+            Phase::Store => {
+                #[allow(clippy::needless_range_loop)]
+                // q indexes the interleaved rows and the columns
+                for q in 0..w {
+                    let cq = rhs
+                        .as_mut()
+                        .col_mut(c0 + q)
+                        .try_as_col_major_mut()
+                        .expect("column-major")
+                        .as_slice_mut();
+                    for (v, &p) in cq.iter_mut().zip(pos) {
+                        *v = buf[p as usize][q];
+                    }
+                }
+            }
+        });
+        if done {
             return;
         }
         let inner = &*self.symbolic.inner;
@@ -213,16 +320,6 @@ impl Ldlt {
         if k == 0 || n == 0 {
             return;
         }
-        let inner = &*self.symbolic.inner;
-        let par = solve_par(inner);
-        let rhs = MatMut::from_column_major_slice_mut(rhs, n, k);
-        with_solve_scratch(inner.solve_in_place_scratch::<f64>(k, par), |stack| {
-            LdltRef::<usize, f64>::new(inner, &self.values).solve_in_place_with_conj(
-                Conj::No,
-                rhs,
-                par,
-                stack,
-            );
-        });
+        self.solve_mat(MatMut::from_column_major_slice_mut(rhs, n, k));
     }
 }

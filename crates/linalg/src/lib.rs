@@ -15,6 +15,7 @@ mod ldlt;
 mod lu;
 mod pattern;
 mod sym_sparse;
+mod trisolve;
 
 pub use cholesky::{Cholesky, SymbolicCholesky};
 pub use error::LinalgError;

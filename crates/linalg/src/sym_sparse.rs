@@ -111,11 +111,38 @@ impl SymSparse {
     }
 
     /// `Y = A X` for faer matrices (crate-internal; any column stride). Columns are taken in
-    /// groups of 4 so that the matrix is read once per group (sparse matrix × block product).
+    /// groups of 4 so that the matrix is read once per group (sparse matrix × block product);
+    /// with two groups or more on a large matrix the groups run on separate threads (the
+    /// product is bound by one core's memory stream: measured 2× on the 2-core target for the
+    /// 54-column products of the final Rayleigh–Ritz at 578k DOF).
     pub(crate) fn mul_mat(&self, x: faer::MatRef<'_, f64>, mut y: faer::MatMut<'_, f64>) {
         assert_eq!(x.nrows(), self.n());
         assert_eq!(y.nrows(), self.n());
         assert_eq!(x.ncols(), y.ncols());
+        let ncols = x.ncols();
+        if ncols < 8 || self.n() < 8192 {
+            self.mul_mat_seq(x, y);
+            return;
+        }
+        let mut chunks = Vec::with_capacity(ncols.div_ceil(4));
+        let mut rest = y.as_mut();
+        let mut c0 = 0;
+        while c0 < ncols {
+            let w = (ncols - c0).min(4);
+            let (head, tail) = rest.split_at_col_mut(w);
+            chunks.push((c0, head));
+            rest = tail;
+            c0 += w;
+        }
+        use rayon::prelude::*;
+        chunks.into_par_iter().for_each(|(c0, yc)| {
+            let w = yc.ncols();
+            self.mul_mat_seq(x.subcols(c0, w), yc);
+        });
+    }
+
+    /// [`SymSparse::mul_mat`] on the calling thread.
+    fn mul_mat_seq(&self, x: faer::MatRef<'_, f64>, mut y: faer::MatMut<'_, f64>) {
         let s = &*self.structure;
         let ncols = x.ncols();
         let mut c0 = 0;
@@ -203,6 +230,14 @@ impl SymSparse {
         d
     }
 
+    /// True if every stored off-diagonal entry is zero (a lumped mass matrix).
+    pub(crate) fn is_diagonal(&self) -> bool {
+        let s = &*self.structure;
+        (0..s.n).all(|j| {
+            (s.col_ptr[j]..s.col_ptr[j + 1]).all(|p| s.row_idx[p] == j || self.values[p] == 0.0)
+        })
+    }
+
     /// Lower-triangle triplets `(i, j, a_ij)` with `i >= j`, column by column.
     pub fn lower_triplets(&self) -> Vec<(usize, usize, f64)> {
         let s = &*self.structure;
@@ -247,6 +282,41 @@ impl SymSparse {
         })
     }
 
+    /// `self` on the (shared) structure of `target`, with explicit zeros where `self` has no
+    /// entry; `None` if `self` has an entry outside the pattern of `target`. One merge of the
+    /// sorted row lists per column, O(nnz).
+    pub(crate) fn refill_on(&self, target: &SymSparse) -> Option<SymSparse> {
+        if self.n() != target.n() {
+            return None;
+        }
+        if self.same_pattern(target) {
+            return Some(SymSparse {
+                structure: Arc::clone(&target.structure),
+                values: self.values.clone(),
+            });
+        }
+        let (s, t) = (&*self.structure, &*target.structure);
+        let mut values = vec![0.0; t.row_idx.len()];
+        for j in 0..s.n {
+            let mut q = t.col_ptr[j];
+            let q_end = t.col_ptr[j + 1];
+            for p in s.col_ptr[j]..s.col_ptr[j + 1] {
+                let i = s.row_idx[p];
+                while q < q_end && t.row_idx[q] < i {
+                    q += 1;
+                }
+                if q == q_end || t.row_idx[q] != i {
+                    return None;
+                }
+                values[q] = self.values[p];
+            }
+        }
+        Some(SymSparse {
+            structure: Arc::clone(&target.structure),
+            values,
+        })
+    }
+
     /// Re-express `a` and `b` on the union of their patterns (entries missing in one matrix
     /// become explicit zeros), so that `a·A + b·B` and one symbolic factorisation apply.
     pub fn on_union_pattern(
@@ -259,6 +329,13 @@ impl SymSparse {
                 expected: a.n(),
                 got: b.n(),
             });
+        }
+        // the common case (a lumped or consistent M inside the pattern of K): no new pattern
+        if let Some(b_on_a) = b.refill_on(a) {
+            return Ok((a.clone(), b_on_a));
+        }
+        if let Some(a_on_b) = a.refill_on(b) {
+            return Ok((a_on_b, b.clone()));
         }
         let ta = a.lower_triplets();
         let tb = b.lower_triplets();

@@ -126,3 +126,51 @@ fn types_are_send_and_sync() {
     check::<pipedyn_linalg::Lu>();
     check::<pipedyn_linalg::eigen::EigenSolution>();
 }
+
+/// `on_union_pattern`: a matrix inside the other's pattern (a lumped M in the pattern of K) is
+/// put on that pattern without building a new one (same structure, entries exact); otherwise
+/// the union is built. Exact values: tolerance 0.
+#[test]
+fn union_pattern_subset_and_general() {
+    let k = SymSparse::from_lower_triplets(
+        3,
+        &[
+            (0, 0, 4.0),
+            (1, 0, -1.0),
+            (1, 1, 4.0),
+            (2, 1, -1.0),
+            (2, 2, 4.0),
+        ],
+    )
+    .unwrap();
+    let m = SymSparse::from_diagonal(&[2.0, 0.0, 3.0]).unwrap();
+    let (k2, m2) = SymSparse::on_union_pattern(&k, &m).unwrap();
+    assert!(k2.same_pattern(&k) && m2.same_pattern(&k));
+    assert_eq!(k2.lower_triplets(), k.lower_triplets());
+    assert_eq!(
+        m2.lower_triplets(),
+        vec![
+            (0, 0, 2.0),
+            (1, 0, 0.0),
+            (1, 1, 0.0),
+            (2, 1, 0.0),
+            (2, 2, 3.0)
+        ]
+    );
+    // the other way round: K inside the pattern of a fuller matrix
+    let (m3, k3) = SymSparse::on_union_pattern(&m, &k).unwrap();
+    assert!(m3.same_pattern(&k) && k3.same_pattern(&k));
+    assert_eq!(m3.diagonal(), vec![2.0, 0.0, 3.0]);
+    // neither inside the other: entries (2,0) and (1,0) only in one each
+    let a = SymSparse::from_lower_triplets(3, &[(0, 0, 1.0), (2, 0, 5.0), (1, 1, 1.0)]).unwrap();
+    let (k4, a4) = SymSparse::on_union_pattern(&k, &a).unwrap();
+    assert!(k4.same_pattern(&a4) && !k4.same_pattern(&k));
+    assert_eq!(k4.nnz_lower(), 6);
+    assert_eq!(
+        a4.lower_triplets()
+            .into_iter()
+            .filter(|t| t.2 != 0.0)
+            .collect::<Vec<_>>(),
+        vec![(0, 0, 1.0), (2, 0, 5.0), (1, 1, 1.0)]
+    );
+}

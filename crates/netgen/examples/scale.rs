@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! cargo run --release -p pipedyn-netgen --example scale -- --nodes 100000 [--seed 1]
-//!     [--valves-as-masses] [--consistent] [--modes 50]
+//!     [--valves-as-masses] [--consistent] [--modes 50] [--block B] [--basis N] [--slice S]
 //! ```
 //!
 //! Stages: generate, parse + validate, mesh + static assembly, symbolic analysis, numeric
@@ -120,6 +120,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     c.lap("dynamic assembly (K, M)", "");
     let req = EigenRequest {
         n_modes: Some(p.modes),
+        block_size: arg(&args, "--block"),
+        max_basis: arg(&args, "--basis"),
+        slice_modes: arg(&args, "--slice"),
         ..Default::default()
     };
     match eigen::solve(&d.k.ff, &d.m.ff, &req) {
@@ -128,7 +131,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             c.lap(
                 &format!("{} modes + Sturm check", p.modes),
                 &format!(
-                    "f1 {:.4} Hz, f{} {:.4} Hz; Sturm {} below σ, {} found: {}; {} factorisations, {} solves, {} restarts",
+                    "f1 {:.4} Hz, f{} {:.4} Hz; Sturm {} below σ, {} found: {}; {} factorisations, {} solves, {} restarts; factor {:.2} s, Lanczos {:.2} s",
                     sol.values[0].sqrt() / std::f64::consts::TAU,
                     sol.values.len(),
                     sol.values.last().copied().unwrap_or(0.0).sqrt() / std::f64::consts::TAU,
@@ -137,7 +140,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     if sol.check.passed { "passed" } else { "FAILED" },
                     st.factorizations,
                     st.solves,
-                    st.restarts
+                    st.restarts,
+                    st.seconds_factor,
+                    st.seconds_lanczos
                 ),
             );
         }
@@ -159,6 +164,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t_f = c.lap("  (one LDLᵀ of K − σM)", "");
     let nb = 4;
     let mut x = vec![1.0; k_m.n() * nb];
+    ld.solve_many_in_place(&mut x, nb);
+    c.lap("  (first solve: solver set-up)", "");
     for _ in 0..25 {
         ld.solve_many_in_place(&mut x, nb);
     }

@@ -6,6 +6,7 @@ use faer::{Mat, MatRef};
 
 use super::krylov_schur::{krylov_schur, KsParams};
 use super::op::ShiftInvert;
+use super::reduced::MassReduction;
 use super::rr::{max_relative_residual, orthogonality_error, rayleigh_ritz};
 use super::{dense, EigenError, EigenRequest, EigenSolution, EigenStats, SturmCheck};
 use crate::{Ldlt, SymSparse, SymbolicCholesky};
@@ -30,6 +31,8 @@ pub(crate) struct Ctx<'a> {
     pub m: &'a SymSparse,
     /// `M` as given (possibly much sparser, e.g. diagonal): used for all products
     pub m_prod: &'a SymSparse,
+    /// Lanczos in the mass-carrying DOFs (diagonal `M`), see [`MassReduction`]
+    pub reduction: Option<&'a MassReduction>,
     pub symbolic: SymbolicCholesky,
     pub req: &'a EigenRequest,
     pub stats: EigenStats,
@@ -130,6 +133,7 @@ pub fn solve(
     } else {
         (k.norm_inf() / m.norm_inf()).max(f64::MIN_POSITIVE)
     };
+    let reduction = MassReduction::new(m_prod);
     let t_sym = Instant::now();
     let symbolic = SymbolicCholesky::analyse(&k)?;
     let t_sym = t_sym.elapsed().as_secs_f64();
@@ -137,6 +141,7 @@ pub fn solve(
         k: &k,
         m: &m,
         m_prod,
+        reduction: reduction.as_ref(),
         symbolic,
         req,
         stats: EigenStats {
@@ -228,7 +233,8 @@ pub fn solve(
     // keep the lowest n_total
     let keep = n_total.min(values.len());
     let values: Vec<f64> = values[..keep].to_vec();
-    let x = vectors.as_ref().subcols(0, keep).to_owned();
+    let mut x = vectors;
+    x.truncate(n, keep);
     if let Some((c, count)) = cut {
         if count >= n_min {
             let found = values.iter().filter(|&&l| l < c).count();
@@ -258,8 +264,15 @@ pub fn solve(
         });
     }
     let vectors = (0..keep)
-        .map(|c| (0..n).map(|i| x[(i, c)]).collect())
+        .map(|c| {
+            x.col(c)
+                .try_as_col_major()
+                .expect("column-major")
+                .as_slice()
+                .to_vec()
+        })
         .collect();
+    drop(x);
     ctx.stats.seconds = t0.elapsed().as_secs_f64();
     Ok(EigenSolution {
         values,
@@ -337,6 +350,7 @@ fn ks_params(ctx: &Ctx<'_>, nwant: usize, available: usize, seed: u64) -> KsPara
     mb = mb.min(cap.max(nwant + 2 * b));
     KsParams {
         nwant,
+        n_strict: nwant.saturating_sub(extra(ctx)),
         block: b,
         max_basis: mb,
         tol: ctx.req.tol,
@@ -359,17 +373,24 @@ pub(super) fn run_shift(
     let params = ks_params(ctx, nwant, available.saturating_sub(locked.ncols()), seed);
     let solves0 = op.solves;
     let t = Instant::now();
-    let res = krylov_schur(op, locked, &params);
+    let locked_l = op.restrict(locked);
+    let res = krylov_schur(op, locked_l.as_ref(), &params);
+    drop(locked_l);
+    let n = ctx.k.n();
+    let l = locked.ncols();
+    let mut x = Mat::<f64>::zeros(n, l + res.as_ref().map_or(0, |r| r.vectors.ncols()));
+    if let Ok(r) = &res {
+        op.lift_into(
+            r.vectors.as_ref(),
+            x.as_mut().subcols_mut(l, r.vectors.ncols()),
+        );
+    }
     ctx.stats.seconds_lanczos += t.elapsed().as_secs_f64();
     ctx.stats.solves += op.solves - solves0;
     let res = res?;
+    drop(res.vectors);
     ctx.stats.restarts += res.restarts;
-    let n = ctx.k.n();
-    let mut x = Mat::<f64>::zeros(n, locked.ncols() + res.vectors.ncols());
-    x.as_mut().subcols_mut(0, locked.ncols()).copy_from(locked);
-    x.as_mut()
-        .subcols_mut(locked.ncols(), res.vectors.ncols())
-        .copy_from(res.vectors.as_ref());
+    x.as_mut().subcols_mut(0, l).copy_from(locked);
     let r = rayleigh_ritz(ctx.k, ctx.m_prod, x.as_ref());
     Ok((r.values, r.vectors))
 }
@@ -390,12 +411,7 @@ pub(super) fn lowest_verified(
         Some(f) => f,
         None => ctx.factor(sigma0)?,
     };
-    let m = ctx.m_prod;
-    let mut op = ShiftInvert {
-        m,
-        factor,
-        solves: 0,
-    };
+    let mut op = ShiftInvert::new(ctx.m_prod, ctx.reduction, factor);
     ctx.stats.shifts += 1;
     let n = ctx.k.n();
     let nwant = ntarget + extra(ctx);

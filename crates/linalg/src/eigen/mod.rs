@@ -24,9 +24,11 @@ mod dense;
 mod driver;
 mod krylov_schur;
 mod op;
+mod reduced;
 mod rng;
 mod rr;
 mod slicing;
+mod tall;
 mod types;
 
 pub use driver::solve;

@@ -4,6 +4,9 @@
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 
+use super::reduced::MassReduction;
+use super::tall;
+use crate::ldlt::Phase;
 use crate::{Ldlt, SymSparse};
 
 /// Shift-invert operator of Ericsson & Ruhe (1980), "The spectral transformation Lanczos
@@ -13,19 +16,141 @@ use crate::{Ldlt, SymSparse};
 /// `θ = 1 / (λ − σ)`. `M` is only multiplied, never factored, so a singular lumped mass is
 /// allowed: the infinite eigenvalues of massless DOFs map to `θ = 0` and vectors in
 /// `range(Op)` never see them.
+///
+/// With a diagonal `M` the operator works in the space of the mass-carrying DOFs instead
+/// ([`MassReduction`]): `A = D^{1/2}[(K − σM)⁻¹]_mm D^{1/2}`, Euclidean inner product, and
+/// [`ShiftInvert::m`] is the identity of that space.
+/// Inner-product matrix of the Lanczos space.
+#[derive(Clone, Copy)]
+pub(crate) enum Inner<'a> {
+    /// `⟨x, y⟩ = xᵀ M y`
+    Mass(&'a SymSparse),
+    /// Euclidean, of the given dimension (the reduced space of a diagonal `M`)
+    Identity(usize),
+}
+
+impl Inner<'_> {
+    pub(crate) fn dim(&self) -> usize {
+        match self {
+            Inner::Mass(m) => m.n(),
+            Inner::Identity(n) => *n,
+        }
+    }
+
+    /// `Y = B X` for the inner-product matrix `B`.
+    pub(crate) fn mul(&self, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+        match self {
+            Inner::Mass(m) => m.mul_mat(x, y),
+            Inner::Identity(_) => y.copy_from(x),
+        }
+    }
+}
+
 pub(crate) struct ShiftInvert<'a> {
-    pub(crate) m: &'a SymSparse,
+    /// the inner product of the Lanczos space: `M`, or the identity of the reduced space
+    pub(crate) m: Inner<'a>,
     pub(crate) factor: Ldlt,
+    reduction: Option<&'a MassReduction>,
+    /// solver positions (interleaved solve) of the mass-carrying DOFs of the reduction
+    mass_pos: Option<Vec<u32>>,
+    /// full-size work block of the reduced operator
+    scratch: Mat<f64>,
     /// number of right-hand sides solved so far
     pub(crate) solves: usize,
 }
 
-impl ShiftInvert<'_> {
+impl<'a> ShiftInvert<'a> {
+    /// Operator for the factor of `K − σM`; `m` is the full mass matrix, used when there is
+    /// no reduction.
+    pub(crate) fn new(
+        m: &'a SymSparse,
+        reduction: Option<&'a MassReduction>,
+        factor: Ldlt,
+    ) -> ShiftInvert<'a> {
+        let mass_pos = reduction.and_then(|r| {
+            let pos = factor.tri()?.positions();
+            Some(r.dofs().iter().map(|&d| pos[d]).collect())
+        });
+        ShiftInvert {
+            m: reduction.map_or(Inner::Mass(m), |r| Inner::Identity(r.dim())),
+            factor,
+            reduction,
+            mass_pos,
+            scratch: Mat::new(),
+            solves: 0,
+        }
+    }
+
+    /// Dimension of the Lanczos space.
+    pub(crate) fn dim(&self) -> usize {
+        self.m.dim()
+    }
+
     /// `W = Op X`.
     pub(crate) fn apply(&mut self, x: MatRef<'_, f64>, mut w: MatMut<'_, f64>) {
-        self.m.mul_mat(x, w.as_mut());
-        self.factor.solve_mat(w.as_mut());
+        match self.reduction {
+            None => {
+                self.m.mul(x, w.as_mut());
+                self.factor.solve_mat(w.as_mut());
+            }
+            Some(r) if self.mass_pos.is_some() => {
+                // D^{1/2} x scattered straight into the solver's interleaved buffer and
+                // gathered back: no full-size intermediate
+                let mp = self.mass_pos.as_deref().unwrap_or_default();
+                let sq = r.sqrt_m();
+                self.factor
+                    .solve_interleaved(x.ncols(), |phase, c0, nc, buf, _| match phase {
+                        Phase::Load => {
+                            for (i, (&p, &s)) in mp.iter().zip(sq).enumerate() {
+                                let row = &mut buf[p as usize];
+                                for q in 0..nc {
+                                    row[q] = s * x[(i, c0 + q)];
+                                }
+                            }
+                        }
+                        Phase::Store => {
+                            for (i, (&p, &s)) in mp.iter().zip(sq).enumerate() {
+                                let row = &buf[p as usize];
+                                for q in 0..nc {
+                                    w[(i, c0 + q)] = s * row[q];
+                                }
+                            }
+                        }
+                    });
+            }
+            Some(r) => {
+                if self.scratch.nrows() != r.n_full() || self.scratch.ncols() != x.ncols() {
+                    self.scratch = Mat::zeros(r.n_full(), x.ncols());
+                }
+                r.scatter(x, self.scratch.as_mut());
+                self.factor.solve_mat(self.scratch.as_mut());
+                r.gather(self.scratch.as_ref(), w);
+            }
+        }
         self.solves += x.ncols();
+    }
+
+    /// Full-space vectors of the columns of `x` (Lanczos space → DOFs) into `out`: a copy
+    /// without a reduction, otherwise `(K − σM)⁻¹ [D^{1/2} x; 0]` (eigenvectors up to their
+    /// scale).
+    pub(crate) fn lift_into(&mut self, x: MatRef<'_, f64>, mut out: MatMut<'_, f64>) {
+        match self.reduction {
+            None => out.copy_from(x),
+            Some(r) => {
+                r.scatter(x, out.as_mut());
+                self.factor.solve_mat(out);
+                self.solves += x.ncols();
+            }
+        }
+    }
+
+    /// Lanczos-space vectors of M-orthonormal full-space vectors (orthonormal in the Lanczos
+    /// inner product).
+    pub(crate) fn restrict(&self, x: MatRef<'_, f64>) -> Mat<f64> {
+        match self.reduction {
+            None => x.to_owned(),
+            Some(r) => r.restrict(x),
+        }
     }
 }
 
@@ -36,14 +161,6 @@ pub(crate) fn par() -> Par {
     Par::Seq
 }
 
-/// Parallelism for a product of `flops` multiply–adds. Measured on the 2-core target
-/// machine (shared with other jobs): threads did not pay off even for 60k × 128 × 8 products
-/// (barrier waits dominated), so this is sequential too; kept as one switch point.
-pub(crate) fn par_for(flops: f64) -> Par {
-    let _ = flops;
-    Par::Seq
-}
-
 /// `C = Vᵀ (M W)` then `W ← W − V C` (classical Gram–Schmidt in the M inner product as two
 /// matrix–matrix products), repeated once if any column lost more than `1 − 1/√2` of its
 /// M-norm (the criterion of Daniel, Gragg, Kaufman & Stewart 1976, Math. Comp. 30(136);
@@ -51,33 +168,25 @@ pub(crate) fn par_for(flops: f64) -> Par {
 /// pass reuses the M-product computed for the test. Returns the accumulated `C`; on return
 /// `mw = M W` for the updated `W` (so that the caller's next Gram matrix needs no product).
 pub(crate) fn orthogonalize_against(
-    m: &SymSparse,
+    m: Inner<'_>,
     v: MatRef<'_, f64>,
     mut w: MatMut<'_, f64>,
     mut mw: MatMut<'_, f64>,
 ) -> Mat<f64> {
-    let (n, b) = (w.nrows(), w.ncols());
+    let b = w.ncols();
     let j = v.ncols();
     let mut c_total = Mat::<f64>::zeros(j, b);
-    m.mul_mat(w.as_ref(), mw.as_mut());
+    m.mul(w.as_ref(), mw.as_mut());
     if j == 0 {
         return c_total;
     }
     let mut c = Mat::<f64>::zeros(j, b);
     let mut before = col_dots(w.as_ref(), mw.as_ref());
     for pass in 0..2 {
-        let flops = (n * j * b) as f64;
-        matmul(
-            c.as_mut(),
-            Accum::Replace,
-            v.transpose(),
-            mw.as_ref(),
-            1.0,
-            par_for(flops),
-        );
-        matmul(w.as_mut(), Accum::Add, v, c.as_ref(), -1.0, par_for(flops));
+        tall::tn(c.as_mut(), v, mw.as_ref());
+        tall::nn(w.as_mut(), Accum::Add, v, c.as_ref(), -1.0);
         c_total += &c;
-        m.mul_mat(w.as_ref(), mw.as_mut());
+        m.mul(w.as_ref(), mw.as_mut());
         if pass == 1 {
             break;
         }
@@ -120,8 +229,8 @@ pub(crate) fn project_once(
 ) -> Mat<f64> {
     let b = w.ncols();
     let mut c = Mat::<f64>::zeros(v.ncols(), b);
-    matmul(c.as_mut(), Accum::Replace, v.transpose(), mw, 1.0, par());
-    matmul(w.as_mut(), Accum::Add, v, c.as_ref(), -1.0, par());
+    tall::tn(c.as_mut(), v, mw);
+    tall::nn(w.as_mut(), Accum::Add, v, c.as_ref(), -1.0);
     c
 }
 
@@ -133,27 +242,44 @@ pub(crate) fn col_m_norm_max(w: MatRef<'_, f64>, mw: MatRef<'_, f64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Gram matrix `G = Xᵀ M X`.
-pub(crate) fn gram(m: &SymSparse, x: MatRef<'_, f64>) -> Mat<f64> {
-    let mut mx = Mat::<f64>::zeros(x.nrows(), x.ncols());
-    m.mul_mat(x, mx.as_mut());
-    let mut g = Mat::<f64>::zeros(x.ncols(), x.ncols());
-    matmul(
-        g.as_mut(),
-        Accum::Replace,
-        x.transpose(),
-        mx.as_ref(),
-        1.0,
-        par(),
-    );
+/// Gram matrix `G = Xᵀ A X`, with `A X` formed [`GRAM_CHUNK`] columns at a time (an `n × p`
+/// product would double the memory of the vectors at the end of a large run) and only the
+/// lower block triangle multiplied out.
+pub(crate) fn gram(a: &SymSparse, x: MatRef<'_, f64>) -> Mat<f64> {
+    let (n, p) = (x.nrows(), x.ncols());
+    let mut g = Mat::<f64>::zeros(p, p);
+    let mut ax = Mat::<f64>::zeros(n, GRAM_CHUNK.min(p));
+    let mut c0 = 0;
+    while c0 < p {
+        let w = GRAM_CHUNK.min(p - c0);
+        let mut axc = ax.as_mut().subcols_mut(0, w);
+        a.mul_mat(x.subcols(c0, w), axc.as_mut());
+        tall::tn(
+            g.as_mut().submatrix_mut(c0, c0, p - c0, w),
+            x.subcols(c0, p - c0),
+            axc.as_ref(),
+        );
+        c0 += w;
+    }
+    // the strict upper part of the diagonal blocks is computed; mirror the rest
+    for j in 0..p {
+        for i in 0..j {
+            if (i / GRAM_CHUNK) < (j / GRAM_CHUNK) {
+                g[(i, j)] = g[(j, i)];
+            }
+        }
+    }
     symmetrize(g.as_mut());
     g
 }
 
+/// Columns per sparse product in [`gram`] and the residual check.
+pub(crate) const GRAM_CHUNK: usize = 16;
+
 /// `G = Xᵀ Y` symmetrised (`Y = M X` given).
 fn gram_given(x: MatRef<'_, f64>, mx: MatRef<'_, f64>) -> Mat<f64> {
     let mut g = Mat::<f64>::zeros(x.ncols(), x.ncols());
-    matmul(g.as_mut(), Accum::Replace, x.transpose(), mx, 1.0, par());
+    tall::tn(g.as_mut(), x, mx);
     symmetrize(g.as_mut());
     g
 }
@@ -252,5 +378,5 @@ pub(crate) fn orthonormalize_block(
 /// measured 3× slower than the blocked product).
 fn right_multiply_in_place(mut w: MatMut<'_, f64>, t: MatRef<'_, f64>) {
     let w_old = w.to_owned();
-    matmul(w.as_mut(), Accum::Replace, w_old.as_ref(), t, 1.0, par());
+    tall::nn(w.as_mut(), Accum::Replace, w_old.as_ref(), t, 1.0);
 }

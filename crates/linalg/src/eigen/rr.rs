@@ -4,7 +4,8 @@
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatRef, Side};
 
-use super::op::{gram, par, symmetrize};
+use super::op::{gram, par, symmetrize, GRAM_CHUNK};
+use super::tall;
 use crate::SymSparse;
 
 /// Result of a Rayleigh–Ritz step: ascending eigenvalues and M-orthonormal vectors.
@@ -67,7 +68,7 @@ pub(crate) fn rayleigh_ritz(k: &SymSparse, m: &SymSparse, x: MatRef<'_, f64>) ->
     let mut sz = Mat::<f64>::zeros(p, q);
     matmul(sz.as_mut(), Accum::Replace, s.as_ref(), ec.U(), 1.0, par());
     let mut v = Mat::<f64>::zeros(n, q);
-    matmul(v.as_mut(), Accum::Replace, x, sz.as_ref(), 1.0, par());
+    tall::nn(v.as_mut(), Accum::Replace, x, sz.as_ref(), 1.0);
     let lam = ec.S().column_vector();
     Ritz {
         values: (0..q).map(|i| lam[i]).collect(),
@@ -150,30 +151,38 @@ pub(crate) fn max_relative_residual(
 ) -> (f64, usize) {
     let (n, p) = (x.nrows(), x.ncols());
     let knorm = k.norm_inf();
-    let mut kx = Mat::<f64>::zeros(n, p);
-    let mut mx = Mat::<f64>::zeros(n, p);
-    k.mul_mat(x, kx.as_mut());
-    m.mul_mat(x, mx.as_mut());
+    let w0 = GRAM_CHUNK.min(p);
+    let mut kx = Mat::<f64>::zeros(n, w0);
+    let mut mx = Mat::<f64>::zeros(n, w0);
     let mut worst = (0.0f64, 0usize);
-    for (c, &lam) in values.iter().enumerate() {
-        let (mut r2, mut k2, mut x2) = (0.0, 0.0, 0.0);
-        for i in 0..n {
-            let r = kx[(i, c)] - lam * mx[(i, c)];
-            r2 += r * r;
-            k2 += kx[(i, c)] * kx[(i, c)];
-            x2 += x[(i, c)] * x[(i, c)];
+    let mut c0 = 0;
+    while c0 < p {
+        let w = GRAM_CHUNK.min(p - c0);
+        k.mul_mat(x.subcols(c0, w), kx.as_mut().subcols_mut(0, w));
+        m.mul_mat(x.subcols(c0, w), mx.as_mut().subcols_mut(0, w));
+        for cc in 0..w {
+            let c = c0 + cc;
+            let lam = values[c];
+            let (mut r2, mut k2, mut x2) = (0.0, 0.0, 0.0);
+            for i in 0..n {
+                let r = kx[(i, cc)] - lam * mx[(i, cc)];
+                r2 += r * r;
+                k2 += kx[(i, cc)] * kx[(i, cc)];
+                x2 += x[(i, c)] * x[(i, c)];
+            }
+            let xnorm = f64::sqrt(x2);
+            let floor = f64::EPSILON.sqrt() * knorm * xnorm;
+            let den = if k2.sqrt() < floor {
+                knorm * xnorm
+            } else {
+                k2.sqrt()
+            };
+            let rel = if den > 0.0 { r2.sqrt() / den } else { 0.0 };
+            if rel > worst.0 || rel.is_nan() {
+                worst = (rel, c);
+            }
         }
-        let xnorm = f64::sqrt(x2);
-        let floor = f64::EPSILON.sqrt() * knorm * xnorm;
-        let den = if k2.sqrt() < floor {
-            knorm * xnorm
-        } else {
-            k2.sqrt()
-        };
-        let rel = if den > 0.0 { r2.sqrt() / den } else { 0.0 };
-        if rel > worst.0 || rel.is_nan() {
-            worst = (rel, c);
-        }
+        c0 += w;
     }
     worst
 }

@@ -17,9 +17,13 @@ pub(super) fn sliced(
 ) -> Result<(Vec<f64>, Mat<f64>, SturmCheck), EigenError> {
     let chunk = ctx.req.slice_modes.unwrap_or(60).max(1);
     let first = if n_total <= 2 * chunk { n_total } else { chunk };
-    let (vals, vecs, check) = lowest_verified(ctx, sigma0, factor0, first)?;
+    let (vals, mut vecs, check) = lowest_verified(ctx, sigma0, factor0, first)?;
     // keep what is proven: below the Sturm shift
     let proven = check.found_below;
+    if proven >= n_total {
+        vecs.truncate(vecs.nrows(), proven);
+        return Ok((vals[..proven].to_vec(), vecs, check));
+    }
     let mut values: Vec<f64> = vals[..proven].to_vec();
     let mut blocks: Vec<Mat<f64>> = vec![vecs.as_ref().subcols(0, proven).to_owned()];
     let mut boundary = check.shift;
@@ -31,12 +35,7 @@ pub(super) fn sliced(
         for attempt in 0..4 {
             let sigma = boundary + offset;
             let factor = ctx.factor(sigma)?;
-            let m = ctx.m_prod;
-            let mut op = ShiftInvert {
-                m,
-                factor,
-                solves: 0,
-            };
+            let mut op = ShiftInvert::new(ctx.m_prod, ctx.reduction, factor);
             ctx.stats.shifts += 1;
             let n = ctx.k.n();
             let seed = ctx
