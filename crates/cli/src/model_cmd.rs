@@ -82,6 +82,8 @@ pub fn run(a: &RunArgs) -> anyhow::Result<ExitCode> {
     let mut report = model.summary();
     report.push('\n');
     let mut json = serde_json::Map::new();
+    let mut modal_json: std::collections::BTreeMap<String, modal::ModalResult> =
+        std::collections::BTreeMap::new();
     let mut failed = false;
     let svg = |title: &str| format!("{} ({title})", model.title);
     std::fs::write(
@@ -135,10 +137,11 @@ pub fn run(a: &RunArgs) -> anyhow::Result<ExitCode> {
                             out.join(format!("{name}_modes.csv")),
                             pipedyn_report::modal_csv(&r),
                         )?;
-                        std::fs::write(
+                        let mut f = std::io::BufWriter::new(std::fs::File::create(
                             out.join(format!("{name}_mode_shapes.csv")),
-                            pipedyn_report::mode_shapes_csv(s, &r),
-                        )?;
+                        )?);
+                        pipedyn_report::write_mode_shapes_csv(&mut f, s, &r)?;
+                        std::io::Write::flush(&mut f)?;
                         for k in 0..r.modes.len().min(10) {
                             if let Some(d) =
                                 pipedyn_report::mode_svg(s, &model.piping, &svg(&name), &r, k)
@@ -146,10 +149,12 @@ pub fn run(a: &RunArgs) -> anyhow::Result<ExitCode> {
                                 std::fs::write(out.join(format!("{name}_mode_{}.svg", k + 1)), d)?;
                             }
                         }
-                        json.insert(name.clone(), serde_json::to_value(&r)?);
                         if !r.check.sturm_passed {
                             failed = true;
                         }
+                        // kept as the struct (a JSON value tree of 50 mode shapes of a
+                        // 100,000-node model would take a gigabyte)
+                        modal_json.insert(name.clone(), r);
                     }
                     Err(e) => {
                         report += &format!("[{name}] FAILED: {e}\n");
@@ -182,10 +187,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<ExitCode> {
         failed = true;
     }
     std::fs::write(out.join("report.txt"), &report)?;
-    std::fs::write(
-        out.join("results.json"),
-        serde_json::to_string_pretty(&serde_json::Value::Object(json))?,
-    )?;
+    write_results_json(&out.join("results.json"), &json, &modal_json)?;
     print!("{report}");
     println!("results written to {}", out.display());
     Ok(if failed {
@@ -236,4 +238,31 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<ExitCode> {
         out.display()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+/// One entry of results.json.
+#[derive(serde::Serialize)]
+#[serde(untagged)]
+enum Entry<'a> {
+    Value(&'a serde_json::Value),
+    Modal(&'a modal::ModalResult),
+}
+
+/// results.json: every analysis by name (sorted), streamed through a buffer into the file.
+fn write_results_json(
+    path: &std::path::Path,
+    json: &serde_json::Map<String, serde_json::Value>,
+    modal: &std::collections::BTreeMap<String, modal::ModalResult>,
+) -> anyhow::Result<()> {
+    let mut all: std::collections::BTreeMap<&str, Entry> = json
+        .iter()
+        .map(|(k, v)| (k.as_str(), Entry::Value(v)))
+        .collect();
+    for (k, r) in modal {
+        all.insert(k.as_str(), Entry::Modal(r));
+    }
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+    serde_json::to_writer_pretty(&mut f, &all)?;
+    std::io::Write::flush(&mut f)?;
+    Ok(())
 }

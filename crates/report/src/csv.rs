@@ -74,11 +74,24 @@ pub fn modal_csv(r: &ModalResult) -> String {
 
 /// mode_shapes.csv: one row per mode and node (unit modal mass).
 pub fn mode_shapes_csv(s: &Structure, r: &ModalResult) -> String {
-    let mut out = String::from("mode,node,UX,UY,UZ,RX,RY,RZ\n");
+    let mut out = Vec::new();
+    // writing into a Vec<u8> cannot fail
+    let _ = write_mode_shapes_csv(&mut out, s, r);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// [`mode_shapes_csv`] streamed into a writer (a 100,000-node model with 50 modes gives
+/// 460 MB of text: written through a buffer, never held in memory).
+pub fn write_mode_shapes_csv(
+    w: &mut impl std::io::Write,
+    s: &Structure,
+    r: &ModalResult,
+) -> std::io::Result<()> {
+    w.write_all(b"mode,node,UX,UY,UZ,RX,RY,RZ\n")?;
     for (i, shape) in r.shapes.iter().enumerate() {
         for (n, v) in shape.iter().enumerate() {
-            let _ = writeln!(
-                out,
+            writeln!(
+                w,
                 "{},{},{:e},{:e},{:e},{:e},{:e},{:e}",
                 i + 1,
                 s.nodes[n].label,
@@ -88,8 +101,8 @@ pub fn mode_shapes_csv(s: &Structure, r: &ModalResult) -> String {
                 v[3],
                 v[4],
                 v[5]
-            );
+            )?;
         }
     }
-    out
+    Ok(())
 }
