@@ -112,10 +112,18 @@ pub fn solve(
     } else {
         m
     };
-    let (k, m) = if k.same_pattern(m) {
-        (k.clone(), m.clone())
+    // K and M on one pattern, for K − σM; no copy of K in the usual cases (M given on the
+    // pattern of K, or a lumped M inside it: a copy of K is 86 MB at 578k DOF)
+    let (k_union, m_union);
+    let (k, m): (&SymSparse, &SymSparse) = if k.same_pattern(m) {
+        (k, m)
+    } else if let Some(m_on_k) = m.refill_on(k) {
+        m_union = m_on_k;
+        (k, &m_union)
     } else {
-        SymSparse::on_union_pattern(k, m)?
+        let (a, b) = SymSparse::on_union_pattern(k, m)?;
+        (k_union, m_union) = (a, b);
+        (&k_union, &m_union)
     };
     let n = k.n();
     let kd = k.diagonal();
@@ -135,11 +143,11 @@ pub fn solve(
     };
     let reduction = MassReduction::new(m_prod);
     let t_sym = Instant::now();
-    let symbolic = SymbolicCholesky::analyse(&k)?;
+    let symbolic = SymbolicCholesky::analyse(k)?;
     let t_sym = t_sym.elapsed().as_secs_f64();
     let mut ctx = Ctx {
-        k: &k,
-        m: &m,
+        k,
+        m,
         m_prod,
         reduction: reduction.as_ref(),
         symbolic,
@@ -206,7 +214,7 @@ pub fn solve(
     let near_rank = n_total + 2 * extra(&ctx) > available / 2 && n <= DENSE_NEAR_RANK_MAX;
     let use_dense = req.dense.unwrap_or(n <= DENSE_MAX || near_rank);
     let dense_result = if use_dense {
-        match dense::all_finite_modes(&k, &m, sigma0) {
+        match dense::all_finite_modes(k, m, sigma0) {
             Ok(r) => Some(r),
             // automatic choice: K − σM not positive definite densely -> sparse path
             Err(_) if req.dense.is_none() => None,
@@ -253,7 +261,7 @@ pub fn solve(
             }
         }
     }
-    let (res, worst) = max_relative_residual(&k, m_prod, &values, x.as_ref());
+    let (res, worst) = max_relative_residual(k, m_prod, &values, x.as_ref());
     ctx.stats.max_relative_residual = res;
     ctx.stats.max_orthogonality_error = orthogonality_check(m_prod, x.as_ref());
     if res.is_nan() || res > RESIDUAL_LIMIT {
@@ -376,21 +384,25 @@ pub(super) fn run_shift(
     let locked_l = op.restrict(locked);
     let res = krylov_schur(op, locked_l.as_ref(), &params);
     drop(locked_l);
-    let n = ctx.k.n();
     let l = locked.ncols();
-    let mut x = Mat::<f64>::zeros(n, l + res.as_ref().map_or(0, |r| r.vectors.ncols()));
-    if let Ok(r) = &res {
-        op.lift_into(
-            r.vectors.as_ref(),
-            x.as_mut().subcols_mut(l, r.vectors.ncols()),
-        );
-    }
+    let x = match res {
+        // nothing to lift or prepend: the Ritz vectors themselves (no n × p copy)
+        Ok(r) if l == 0 && !op.is_reduced() => Ok((r.vectors, r.restarts)),
+        Ok(r) => {
+            let mut x = Mat::<f64>::zeros(ctx.k.n(), l + r.vectors.ncols());
+            op.lift_into(
+                r.vectors.as_ref(),
+                x.as_mut().subcols_mut(l, r.vectors.ncols()),
+            );
+            x.as_mut().subcols_mut(0, l).copy_from(locked);
+            Ok((x, r.restarts))
+        }
+        Err(e) => Err(e),
+    };
     ctx.stats.seconds_lanczos += t.elapsed().as_secs_f64();
     ctx.stats.solves += op.solves - solves0;
-    let res = res?;
-    drop(res.vectors);
-    ctx.stats.restarts += res.restarts;
-    x.as_mut().subcols_mut(0, l).copy_from(locked);
+    let (x, restarts) = x?;
+    ctx.stats.restarts += restarts;
     let r = rayleigh_ritz(ctx.k, ctx.m_prod, x.as_ref());
     Ok((r.values, r.vectors))
 }

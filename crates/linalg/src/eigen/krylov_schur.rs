@@ -221,17 +221,14 @@ pub(crate) fn krylov_schur(
             .max(p.nwant);
         let sel: Vec<usize> = order[..k].to_vec();
         let ysel = Mat::<f64>::from_fn(e, k, |i, c| y[(i, sel[c])]);
-        let mut u = Mat::<f64>::zeros(n, k);
-        tall::nn(
-            u.as_mut(),
-            Accum::Replace,
-            v.as_ref().subcols(0, e),
-            ysel.as_ref(),
-            1.0,
-        );
-        let next = v.as_ref().subcols(e, b).to_owned();
-        copy_cols(u.as_ref(), v.as_mut().subcols_mut(0, k));
-        copy_cols(next.as_ref(), v.as_mut().subcols_mut(k, b));
+        tall::right_mul_in_place(v.as_mut().subcols_mut(0, e), ysel.as_ref());
+        {
+            // the unexpanded block moves from columns e.. to k.. (k + b <= e: no overlap)
+            let (mut head, tail) = v.as_mut().split_at_col_mut(e);
+            head.as_mut()
+                .subcols_mut(k, b)
+                .copy_from(tail.as_ref().subcols(0, b));
+        }
         t.fill(0.0);
         for (c, &i) in sel.iter().enumerate() {
             t[(c, c)] = s[i];

@@ -81,6 +81,11 @@ impl<'a> ShiftInvert<'a> {
         }
     }
 
+    /// True if the Lanczos space is that of the mass-carrying DOFs ([`MassReduction`]).
+    pub(crate) fn is_reduced(&self) -> bool {
+        self.reduction.is_some()
+    }
+
     /// Dimension of the Lanczos space.
     pub(crate) fn dim(&self) -> usize {
         self.m.dim()

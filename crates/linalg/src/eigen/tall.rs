@@ -92,6 +92,36 @@ pub(crate) fn nn(
     });
 }
 
+/// Rows per block of [`right_mul_in_place`].
+const IN_PLACE_ROWS: usize = 2048;
+
+/// `V[:, 0..k] ← V[:, 0..e] Y` in place (`V`: n × e, `Y`: e × k, `k ≤ e`), a block of rows
+/// at a time: the thick restart of Krylov–Schur without an `n × k` temporary (at 578k DOF
+/// with 91 kept vectors that temporary was 420 MB, the peak of the run).
+pub(crate) fn right_mul_in_place(v: MatMut<'_, f64>, y: MatRef<'_, f64>) {
+    let (n, e, k) = (v.nrows(), v.ncols(), y.ncols());
+    assert!(y.nrows() == e && k <= e, "right_mul_in_place: shapes");
+    let mut blocks: Vec<MatMut<'_, f64>> = Vec::with_capacity(n.div_ceil(IN_PLACE_ROWS));
+    let mut rest = v;
+    while rest.nrows() > 0 {
+        let h = rest.nrows().min(IN_PLACE_ROWS);
+        let (head, tail) = rest.split_at_row_mut(h);
+        blocks.push(head);
+        rest = tail;
+    }
+    let one = |blk: MatMut<'_, f64>| {
+        let mut tmp = Mat::<f64>::zeros(blk.nrows(), k);
+        matmul(tmp.as_mut(), Accum::Replace, blk.as_ref(), y, 1.0, Par::Seq);
+        blk.subcols_mut(0, k).copy_from(&tmp);
+    };
+    if split(n, e, k) {
+        use rayon::prelude::*;
+        blocks.into_par_iter().for_each(one);
+    } else {
+        blocks.into_iter().for_each(one);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -142,5 +172,23 @@ mod tests {
             Par::Seq,
         );
         assert!((&z1 - &z2).norm_max() <= 1e-12 * z2.norm_max());
+        // in-place restart product: first 10 columns replaced by A Y[:, 0..10]
+        let mut v = a.clone();
+        let yk = Mat::<f64>::from_fn(j, 10, |i, c| ((i * 5 + c) % 11) as f64 / 3.0 - 1.0);
+        right_mul_in_place(v.as_mut(), yk.as_ref());
+        let mut r = Mat::<f64>::zeros(n, 10);
+        matmul(
+            r.as_mut(),
+            Accum::Replace,
+            a.as_ref(),
+            yk.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        assert!((v.as_ref().subcols(0, 10) - &r).norm_max() <= 1e-12 * r.norm_max());
+        assert_eq!(
+            v.as_ref().subcols(10, j - 10),
+            a.as_ref().subcols(10, j - 10)
+        );
     }
 }
