@@ -11,10 +11,19 @@
 //! ([`EigenError::MissedModes`]), never a warning. Cut-off requests ("every mode below
 //! 33 Hz") use spectrum slicing (several shifts), each slice proven complete by a Sturm count.
 //!
-//! Measured (2-core machine, 6-DOF beam-like block-tridiagonal model of `benches/`, 50 lowest
-//! modes, block size 4, release build): 60k DOFs 1.2 s (168 solves), 600k DOFs 15.5 s; for
-//! comparison `shared/design/numerics.md` lists 1.15 s / 27 s for ARPACK and 2.2 s / 48 s for
-//! a vector-by-vector Lanczos on similar chains.
+//! With a diagonal `M` (lumped mass) the Lanczos vectors live in the space of the
+//! mass-carrying DOFs only (`reduced.rs`: the symmetric form `D^{1/2}[(K − σM)⁻¹]_mm D^{1/2}`
+//! of the operator), the dense products are split by rows between threads (`tall.rs`) and
+//! the solves with `LDLᵀ(K − σM)` run on an elimination tree split between two threads
+//! (`crate::trisolve`).
+//!
+//! Measured (2-core machine, idle, release, generated plant network seed 1 with rigid valves,
+//! lumped mass, 50 lowest modes with the Sturm check; `docs/benchmarks.md`): 10,183 mesh
+//! nodes (58,038 DOFs) 0.43 s; 101,496 mesh nodes (578,012 DOFs) 7.6–8.9 s, 414 solves,
+//! 5 restarts, peak RSS of the whole process 1.4 GiB; scipy `eigsh` in shift-invert mode on
+//! the same matrices is 6× (10k) and 4.7× (100k) slower. With consistent mass (general
+//! M-inner-product path, all 578,012 DOFs in the Lanczos vectors) the 100k network takes
+//! 20 s.
 //!
 //! `M` may be singular (lumped mass, massless rotations): it is multiplied, never factored.
 //! `K` may be singular (insufficient supports, rigid-body modes): the default shift is then

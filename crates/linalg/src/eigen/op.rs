@@ -159,9 +159,9 @@ impl<'a> ShiftInvert<'a> {
     }
 }
 
-/// Parallelism of the dense block products. They are tall-skinny (`n × j` times `n × b` with
-/// `b` ≈ 4): measured on 2 cores, faer's threaded gemm spends more time in barriers than it
-/// saves, so they run sequentially unless the product is large.
+/// Parallelism of the small dense products (`b × b`, `p × p`). The tall-skinny ones
+/// (`n × j` times `j × b`) go through [`tall`], which splits their rows between threads:
+/// faer's own threaded gemm was slower than sequential on them (measured on 2 cores).
 pub(crate) fn par() -> Par {
     Par::Seq
 }
