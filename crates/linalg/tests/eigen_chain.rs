@@ -285,3 +285,63 @@ fn sparse_path_with_low_rank_mass() {
     }
     assert!(s.check.passed);
 }
+
+/// The dense path on a spectrum that spans many decades (a 150-mass fixed–fixed chain whose
+/// every other mass is 1e-8 of its neighbours: λ_max/λ_1 ≈ 1e13, as in a finely cut pipe
+/// with consistent rotary inertia). A Rayleigh–Ritz step over every mode carried
+/// ε·λ_max into the lowest ones (relative residual 3e-4 on a piping model); the dense path
+/// now refines only the wanted modes. Dense and sparse agree to 1e-9 and both residuals
+/// stay below the driver's 1e-6 limit (the solve would fail otherwise).
+#[test]
+fn dense_path_with_a_wide_spectrum() {
+    let n = 150;
+    let k0 = 1.0e6;
+    let mut t = Vec::new();
+    for i in 0..n {
+        t.push((i, i, 2.0 * k0));
+        if i > 0 {
+            t.push((i, i - 1, -k0));
+        }
+    }
+    let k = SymSparse::from_lower_triplets(n, &t).unwrap();
+    let masses: Vec<f64> = (0..n)
+        .map(|i| if i % 2 == 0 { 1.0 } else { 1e-8 })
+        .collect();
+    let m = SymSparse::from_diagonal(&masses).unwrap();
+    let base = EigenRequest {
+        n_modes: Some(10),
+        ..Default::default()
+    };
+    let d = solve(
+        &k,
+        &m,
+        &EigenRequest {
+            dense: Some(true),
+            ..base.clone()
+        },
+    )
+    .unwrap();
+    let s = solve(
+        &k,
+        &m,
+        &EigenRequest {
+            dense: Some(false),
+            ..base
+        },
+    )
+    .unwrap();
+    assert!(d.stats.dense && !s.stats.dense);
+    assert!(
+        d.stats.max_relative_residual < 1e-9,
+        "{}",
+        d.stats.max_relative_residual
+    );
+    for j in 0..10 {
+        assert!(
+            rel(d.values[j], s.values[j]) < 1e-9,
+            "mode {j}: {} vs {}",
+            d.values[j],
+            s.values[j]
+        );
+    }
+}

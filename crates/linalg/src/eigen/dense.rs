@@ -27,12 +27,13 @@ fn to_dense(a: &SymSparse) -> Mat<f64> {
 /// to the standard symmetric problem `(L⁻¹ M L⁻ᵀ) z = θ z`, `θ = 1/(λ − σ)`, `φ = L⁻ᵀ z/√θ`
 /// (the dense form of the spectral transformation of Ericsson & Ruhe 1980; cf. Parlett, *The
 /// Symmetric Eigenvalue Problem*, SIAM 1998, ch. 15). Massless directions give `θ = 0` and are
-/// dropped (`θ <= 1e-12·θ_max`). The pairs are then refined by a Rayleigh–Ritz step with `K`
-/// and `M`, exactly as on the sparse path.
+/// dropped (`θ <= 1e-12·θ_max`). The lowest `refine` pairs are then refined by a Rayleigh–Ritz
+/// step with `K` and `M`, exactly as on the sparse path; the others keep `λ = σ + 1/θ`.
 pub(crate) fn all_finite_modes(
     k: &SymSparse,
     m: &SymSparse,
     sigma: f64,
+    refine: usize,
 ) -> Result<(Vec<f64>, Mat<f64>), EigenError> {
     let n = k.n();
     let kd = to_dense(k);
@@ -92,6 +93,26 @@ pub(crate) fn all_finite_modes(
         1.0,
         par(),
     );
-    let r = rayleigh_ritz(k, m, phi.as_ref());
-    Ok((r.values, r.vectors))
+    // θ descending = λ ascending; keep that order
+    let mut order: Vec<usize> = (0..keep.len()).collect();
+    order.sort_by(|&a, &b| th[keep[b]].total_cmp(&th[keep[a]]));
+    let phi = Mat::<f64>::from_fn(n, keep.len(), |i, c| phi[(i, order[c])]);
+    let lambda: Vec<f64> = order.iter().map(|&c| sigma + 1.0 / th[keep[c]]).collect();
+    // Rayleigh–Ritz on the lowest `refine` vectors only: over the whole basis its projected
+    // K carries the largest eigenvalue, and its rounding (ε·λ_max) swamps the lowest modes
+    // when the spectrum spans many decades (short Timoshenko pieces with rotary inertia:
+    // measured λ_max/λ_1 ≈ 1e9 and a residual of 3e-4 on mode 1 before this restriction)
+    let refine = refine.min(lambda.len());
+    let r = rayleigh_ritz(k, m, phi.subcols(0, refine));
+    let mut values = r.values;
+    let mut vectors = Mat::<f64>::zeros(n, lambda.len());
+    vectors
+        .subcols_mut(0, r.vectors.ncols())
+        .copy_from(&r.vectors);
+    for c in r.vectors.ncols()..lambda.len() {
+        vectors.col_mut(c).copy_from(phi.col(c));
+    }
+    values.extend_from_slice(&lambda[r.vectors.ncols()..]);
+    vectors.truncate(n, values.len());
+    Ok((values, vectors))
 }

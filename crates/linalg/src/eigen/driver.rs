@@ -214,7 +214,7 @@ pub fn solve(
     let near_rank = n_total + 2 * extra(&ctx) > available / 2 && n <= DENSE_NEAR_RANK_MAX;
     let use_dense = req.dense.unwrap_or(n <= DENSE_MAX || near_rank);
     let dense_result = if use_dense {
-        match dense::all_finite_modes(k, m, sigma0) {
+        match dense::all_finite_modes(k, m, sigma0, n_total + 2 * extra(&ctx)) {
             Ok(r) => Some(r),
             // automatic choice: K − σM not positive definite densely -> sparse path
             Err(_) if req.dense.is_none() => None,
