@@ -90,6 +90,10 @@ pub fn run(a: &RunArgs) -> anyhow::Result<ExitCode> {
         out.join("model.svg"),
         pipedyn_report::model_svg(s, &model.piping, &model.title),
     )?;
+    std::fs::write(
+        out.join("nodes.csv"),
+        pipedyn_report::nodes_csv(s, &model.piping),
+    )?;
     // envelope force sets of the dynamic analyses, by analysis name, for the code check
     let mut dynamic: std::collections::BTreeMap<String, pipedyn_stress::ForceSet> =
         std::collections::BTreeMap::new();

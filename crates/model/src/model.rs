@@ -80,6 +80,33 @@ impl Model {
         self.piping.elements.iter().map(|e| e.length).sum()
     }
 
+    /// The label range of the generated mass points (`"none"` without any), e.g. `101–124`.
+    pub fn mass_point_labels(&self) -> String {
+        let labels = self
+            .piping
+            .nodes
+            .iter()
+            .filter(|n| matches!(n.origin, crate::piping::NodeOrigin::MassPoint { .. }))
+            .map(|n| n.label);
+        match (labels.clone().min(), labels.max()) {
+            (Some(a), Some(b)) if a == b => format!("{a}"),
+            (Some(a), Some(b)) => format!("{a}–{b}"),
+            _ => "none".to_string(),
+        }
+    }
+
+    /// Where a node is, for reports: its label, and for a mass point the pipe it lies on
+    /// (`1003 (on 40–50)`).
+    pub fn node_name(&self, ix: usize) -> String {
+        let label = self.structure.nodes[ix].label;
+        match self.piping.nodes.get(ix).map(|n| n.origin) {
+            Some(crate::piping::NodeOrigin::MassPoint { from, to }) => {
+                format!("{label} (on {from}–{to})")
+            }
+            _ => format!("{label}"),
+        }
+    }
+
     /// Masses by category, kg.
     pub fn mass_totals(&self) -> MassTotals {
         let mut t = MassTotals::default();
@@ -172,6 +199,25 @@ impl Model {
             self.piping.supports.len(),
             list.join(", ")
         );
+        match &self.piping.mass_points {
+            Some(mp) if mp.inserted > 0 => {
+                let _ = writeln!(
+                    out,
+                    "Mass points: {} on straight pipe (mass modelling frequency {:.1} Hz; nodes {})",
+                    mp.inserted,
+                    mp.frequency_hz,
+                    self.mass_point_labels()
+                );
+            }
+            Some(mp) => {
+                let _ = writeln!(
+                    out,
+                    "Mass points: none needed (mass modelling frequency {:.1} Hz: every straight pipe is already short enough)",
+                    mp.frequency_hz
+                );
+            }
+            None => {}
+        }
         let _ = writeln!(
             out,
             "Total length: {}",

@@ -154,6 +154,18 @@ pub enum NodeOrigin {
     BendNear { corner: u32 },
     /// Generated mid point of the bend at corner `corner`.
     BendMid { corner: u32 },
+    /// A mass point generated on the straight pipe between nodes `from` and `to`
+    /// (`validate/mass_points.rs`).
+    MassPoint { from: u32, to: u32 },
+}
+
+/// The mass points generated on straight pipe (`validate/mass_points.rs`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MassPoints {
+    /// Mass modelling frequency, Hz.
+    pub frequency_hz: f64,
+    /// Number of nodes inserted.
+    pub inserted: usize,
 }
 
 /// Per load case: which thermal and pressure states it uses.
@@ -209,4 +221,6 @@ pub struct PipingData {
     pub nodes: Vec<NodePiping>,
     pub supports: Vec<SupportPiping>,
     pub load_cases: Vec<LoadCasePiping>,
+    /// Mass points generated on straight pipe, if any were asked for.
+    pub mass_points: Option<MassPoints>,
 }

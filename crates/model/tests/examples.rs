@@ -45,9 +45,15 @@ fn small_example() {
             mass: MassModel::Lumped
         }
     );
+    // 3 straight runs, cut by the 33 Hz mass-point rule (NPS 6 water filled: pieces of at
+    // most 1.636 m) into 2 + 2 + 3 pieces (the 2.5 m legs lose their bend tangent; the 4 m leg)
     let summary = m.summary();
     assert!(
-        summary.contains("Elements: 5 (2 bend, 3 straight pipe)"),
+        summary.contains("Elements: 9 (2 bend, 7 straight pipe)"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("Mass points: 4 on straight pipe"),
         "{summary}"
     );
 }
@@ -77,8 +83,11 @@ fn pump_discharge_example() {
     assert!((t.insulation - ins * pipe_len).abs() < 1e-6);
     assert!((m.total_length() - (pipe_len + 1.26)).abs() < 1e-9);
     // Nodes: 15 user nodes (10, 12, 14, 16, 20, 25, 30, 35, 40, 50, 60, 70, 80, 90, 100)
-    // + 5 near tangent points (18, 28, 38, 78, 88) + 1 mid point (29) = 21.
-    assert_eq!(s.nodes.len(), 21);
+    // + 5 near tangent points (18, 28, 38, 78, 88) + 1 mid point (29) = 21, and 11 mass
+    // points (101–111) where a straight run is longer than the 33 Hz piece (NPS 8, water,
+    // insulated: 1.82 m): the three 6 m rack spans take 3 each, 70–78 and 80–88 one each.
+    assert_eq!(s.nodes.len(), 32);
+    assert_eq!(m.mass_point_labels(), "101–111");
     assert_eq!(s.supports.len(), 11); // the riser guide at 35 is two restraints (X and Z)
     let t1 = s.load_case("T1").unwrap();
     assert_eq!(t1.displacements.len(), 2);
@@ -91,7 +100,7 @@ fn pump_discharge_example() {
         .copied()
         .filter(|e| *e != 0.0)
         .collect();
-    assert_eq!(pipe_eps.len(), 18);
+    assert_eq!(pipe_eps.len(), 18 + 11); // every pipe element, mass-point pieces included
     assert!(
         pipe_eps.iter().all(|e| (e - eps).abs() < 1e-12),
         "{pipe_eps:?}"

@@ -17,6 +17,8 @@ use pipedyn_model::{parse, Component, NodeOrigin, TeeType};
 const SMALL: &str = r#"
 units = "SI"
 title = "lowering test"
+# the deck exactly as the file places it (mass points: crates/cli/tests/mass_points.rs)
+mass_points = "none"
 
 [[section]]
 name = "6in"

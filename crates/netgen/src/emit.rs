@@ -85,7 +85,7 @@ pub fn number(root: &Route, start: [i64; 3], classes: &[LineClass]) -> Numbered 
     queue.push_back((root, first, start));
     while let Some((route, label, pos)) = queue.pop_front() {
         let nps = classes[route.class].nps;
-        let max_el = max_element_mm(nps);
+        let max_el = max_element_mm(&classes[route.class]);
         let (mut cur, mut p) = (label, pos);
         let n = route.legs.len();
         for (i, leg) in route.legs.iter().enumerate() {

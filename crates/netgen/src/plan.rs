@@ -54,18 +54,23 @@ pub struct Planner {
     target: usize,
     est: usize,
     tee_side: i64,
+    /// [`max_element_mm`] of every class.
+    max_el: Vec<i64>,
 }
 
 impl Planner {
     pub fn new(seed: u64, target: usize) -> Planner {
         let mut rng = Rng::new(seed);
         let pick = rng.range(0, 3) as usize;
+        let classes = class_table(pick);
+        let max_el = classes.iter().map(max_element_mm).collect();
         Planner {
             rng,
-            classes: class_table(pick),
+            classes,
             target,
             est: 0,
             tee_side: 1,
+            max_el,
         }
     }
 
@@ -84,7 +89,7 @@ impl Planner {
         let mut total = (n - 1) * BEND_MESH_NODES;
         for (i, leg) in r.legs.iter().enumerate() {
             let (a, b) = interior(nps, leg.len, i > 0, i + 1 < n);
-            total += stations(leg, a, b, max_element_mm(nps)).len();
+            total += stations(leg, a, b, self.max_el[r.class]).len();
             for (_, m) in &leg.marks {
                 if let Mark::Tee(_, child) = m {
                     total += self.route_nodes(child);
@@ -141,7 +146,7 @@ impl Planner {
             }
             let mut turn = Leg::new(Dir::h(1), ROW_PITCH);
             self.supports_along(&mut turn, nps, true, true, 2);
-            self.est += BEND_MESH_NODES + (ROW_PITCH / max_element_mm(nps)) as usize;
+            self.est += BEND_MESH_NODES + (ROW_PITCH / self.max_el[h]) as usize;
             header.legs.push(turn);
             sx = -sx;
         }
@@ -156,8 +161,8 @@ impl Planner {
     /// One straight segment of the main header: stations with rests, guides, a line stop
     /// and tees to sub-headers. Returns the leg and whether the node budget is spent.
     fn segment(&mut self, dir: Dir, rm: i64) -> (Leg, bool) {
-        let nps = self.nps(0);
-        let per_pitch = |p: i64| (p / max_element_mm(nps) + 1) as usize;
+        let max_el = self.max_el[0];
+        let per_pitch = |p: i64| (p / max_el + 1) as usize;
         let n_st = self.rng.range(5, 8) as usize;
         let mut at = rm + 1000;
         let mut leg = Leg::new(dir, 0);
@@ -273,7 +278,7 @@ impl Planner {
             let pitch = self.rng.stepped(3000, 3600, 100);
             at += if i == 0 { pitch / 2 } else { pitch };
             let branch = self.branch(bx);
-            let c = self.route_nodes(&branch) + (pitch / max_element_mm(nps)) as usize + 1;
+            let c = self.route_nodes(&branch) + (pitch / self.max_el[class]) as usize + 1;
             if self.est + cost + c > self.target.saturating_sub(RESERVE) {
                 break;
             }

@@ -28,6 +28,13 @@ fn one_thousand_nodes_parse_validate_and_hit_the_target() {
             net.stats.mesh_nodes
         );
         assert_eq!(model.structure.nodes.len(), net.stats.model_nodes);
+        // the generator's spacing already meets the model's 33 Hz mass-point rule, so the
+        // model it writes is the model the solver sees
+        let mp = model
+            .piping
+            .mass_points
+            .expect("a modal network asks for mass points");
+        assert_eq!((mp.frequency_hz, mp.inserted), (33.0, 0), "seed {seed}");
     }
 }
 

@@ -106,3 +106,24 @@ pub fn write_mode_shapes_csv(
     }
     Ok(())
 }
+
+/// `nodes.csv`: every node of the model with its position (m, global axes) and how it came
+/// about (`user`, `bend near`/`bend mid` of a corner, `mass point` on a straight pipe).
+pub fn nodes_csv(s: &Structure, piping: &pipedyn_model::PipingData) -> String {
+    use pipedyn_model::NodeOrigin;
+    let mut out = String::from("node,X_m,Y_m,Z_m,origin\n");
+    for (i, n) in s.nodes.iter().enumerate() {
+        let origin = match piping.nodes.get(i).map(|p| p.origin) {
+            Some(NodeOrigin::BendNear { corner }) => format!("bend near tangent of {corner}"),
+            Some(NodeOrigin::BendMid { corner }) => format!("bend mid point of {corner}"),
+            Some(NodeOrigin::MassPoint { from, to }) => format!("mass point on {from}-{to}"),
+            Some(NodeOrigin::User) | None => "user".to_string(),
+        };
+        let _ = writeln!(
+            out,
+            "{},{:e},{:e},{:e},{origin}",
+            n.label, n.pos[0], n.pos[1], n.pos[2]
+        );
+    }
+    out
+}

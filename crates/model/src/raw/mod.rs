@@ -29,6 +29,8 @@ pub struct RawModel {
     pub units: S<String>,
     pub vertical: Option<S<String>>,
     pub installation_temperature: Option<Qty>,
+    /// `"auto"` (default), `"none"` or a mass modelling frequency (`validate/mass_points.rs`).
+    pub mass_points: Option<Qty>,
     #[serde(default)]
     pub node: Vec<S<RawNode>>,
     #[serde(default)]

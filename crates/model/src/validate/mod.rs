@@ -10,6 +10,7 @@ mod dyn_common;
 mod dynamics;
 mod loads;
 mod lower;
+mod mass_points;
 mod occasional;
 mod props;
 mod runs;
@@ -19,6 +20,7 @@ mod transient;
 
 pub use bends::flexibility;
 pub use lower::mass_per_length;
+pub use mass_points::{pieces as mass_point_pieces, span_of_frequency, DEFAULT_FREQUENCY_HZ};
 pub use runs::b16_9_radius;
 
 use crate::error::{ErrorKind, ModelError};
@@ -82,6 +84,10 @@ pub fn validate(src: &str, file: &str) -> Result<Model, ModelError> {
     let bends = bends::place(&ctx, &p1.runs)?;
     let straight = bends::straight_lengths(&ctx, &p1.runs, &bends)?;
     let mut low = lower::lower(&ctx, &p1, &bends, &straight)?;
+    let mass_points = mass_points::frequency(&ctx, &raw)?.map(|f| crate::piping::MassPoints {
+        frequency_hz: f,
+        inserted: mass_points::insert(&mut low, f),
+    });
     supports::masses(&ctx, &raw, &mut low.structure, &low.node_ix)?;
     let sup = supports::supports(&ctx, &raw, &mut low.structure, &low.node_ix, vertical)?;
     supports::tees(&ctx, &raw, &low.structure, &mut low.nodes, &low.node_ix)?;
@@ -102,6 +108,7 @@ pub fn validate(src: &str, file: &str) -> Result<Model, ModelError> {
             nodes: low.nodes,
             supports: sup,
             load_cases: cases,
+            mass_points,
         },
         analyses,
         code,
