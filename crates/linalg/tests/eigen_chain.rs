@@ -132,25 +132,7 @@ fn dense_and_sparse_paths_agree() {
         n_modes: Some(12),
         ..Default::default()
     };
-    let d = solve(
-        &k,
-        &m,
-        &EigenRequest {
-            dense: Some(true),
-            ..base.clone()
-        },
-    )
-    .unwrap();
-    let s = solve(
-        &k,
-        &m,
-        &EigenRequest {
-            dense: Some(false),
-            ..base
-        },
-    )
-    .unwrap();
-    assert!(d.stats.dense && !s.stats.dense);
+    let (d, s) = dense_and_sparse(&k, &m, &base);
     for j in 0..12 {
         assert!(
             rel(d.values[j], s.values[j]) < 1e-10,
@@ -312,25 +294,7 @@ fn dense_path_with_a_wide_spectrum() {
         n_modes: Some(10),
         ..Default::default()
     };
-    let d = solve(
-        &k,
-        &m,
-        &EigenRequest {
-            dense: Some(true),
-            ..base.clone()
-        },
-    )
-    .unwrap();
-    let s = solve(
-        &k,
-        &m,
-        &EigenRequest {
-            dense: Some(false),
-            ..base
-        },
-    )
-    .unwrap();
-    assert!(d.stats.dense && !s.stats.dense);
+    let (d, s) = dense_and_sparse(&k, &m, &base);
     assert!(
         d.stats.max_relative_residual < 1e-9,
         "{}",
@@ -344,4 +308,25 @@ fn dense_path_with_a_wide_spectrum() {
             s.values[j]
         );
     }
+}
+
+/// The same request solved on the dense path and on the sparse path, both forced.
+fn dense_and_sparse(
+    k: &SymSparse,
+    m: &SymSparse,
+    base: &EigenRequest,
+) -> (
+    pipedyn_linalg::eigen::EigenSolution,
+    pipedyn_linalg::eigen::EigenSolution,
+) {
+    let on = |dense: bool| {
+        let req = EigenRequest {
+            dense: Some(dense),
+            ..base.clone()
+        };
+        solve(k, m, &req).unwrap()
+    };
+    let (d, s) = (on(true), on(false));
+    assert!(d.stats.dense && !s.stats.dense);
+    (d, s)
 }

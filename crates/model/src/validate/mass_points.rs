@@ -144,34 +144,18 @@ pub fn insert(low: &mut Lowered, f: f64) -> usize {
             Some((ei, m)) => pieces(pip.length, ei, m, f),
             None => 1,
         };
-        let ElementKind::Beam {
-            nodes: [a, b],
-            section,
-            material,
-            orient,
-        } = el.kind
-        else {
-            push(
-                st,
-                &mut low.elements,
-                &mut low.element_run,
-                el.kind,
-                pip,
-                run,
-            );
-            continue;
+        let (a, b, section, material, orient) = match el.kind {
+            ElementKind::Beam {
+                nodes: [a, b],
+                section,
+                material,
+                orient,
+            } if n > 1 => (a, b, section, material, orient),
+            kind => {
+                push(st, &mut low.elements, &mut low.element_run, kind, pip, run);
+                continue;
+            }
         };
-        if n == 1 {
-            push(
-                st,
-                &mut low.elements,
-                &mut low.element_run,
-                el.kind,
-                pip,
-                run,
-            );
-            continue;
-        }
         let (pa, pb) = (st.nodes[a.0].pos, st.nodes[b.0].pos);
         let (la, lb) = (st.nodes[a.0].label, st.nodes[b.0].label);
         let mut prev = a;
