@@ -123,7 +123,7 @@ fn clamped_span_frequencies_match_blevins_table_8_1() {
         );
     }
     // the second clamped mode (34 Hz) lies just above the mass modelling frequency: five
-    // pieces still put it within 3 % of the converged beam (measured −1.3 %)
+    // pieces still put it within 3 % of the converged beam (measured −1.2 %)
     let e = r.modes[2].frequency_hz / conv.modes[2].frequency_hz - 1.0;
     assert!(
         e.abs() < 3e-2,

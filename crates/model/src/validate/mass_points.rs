@@ -6,7 +6,7 @@
 //! water-filled NPS 6) is simply absent, and the Sturm check cannot see it: it counts the
 //! modes of the discrete model. Piping programs therefore insert intermediate mass points
 //! (CAEPIPE "Refine nodal mesh" by a mass modelling frequency; START-PROF's invisible mass
-//! nodes; Peng & Peng, *Pipe Stress Engineering*, ASME Press 2009, §13.3 lumped-mass
+//! nodes; Peng & Peng, *Pipe Stress Engineering*, ASME Press 2009, eq. 13.3, lumped-mass
 //! spacing), sized from the simply supported span.
 //!
 //! The rule here: every half-wave of a mode at or below the mass modelling frequency f_m is
@@ -17,16 +17,18 @@
 //!                                             f₁ = (π / (2L²)) √(EI/m)),
 //!
 //! and straight pipe is cut into equal pieces no longer than L_m / 2, i.e. at least two
-//! pieces per half-wave. Measured on a lumped-mass beam (`tests/mass_points.rs`): two pieces
-//! per half-wave put the frequency of such a mode within 1 % of the continuous beam
+//! pieces per half-wave. Measured on Euler–Bernoulli beams with the masses lumped at the
+//! piece ends (`scripts/lumped_beam_convergence.py`): two pieces per half-wave put such a mode within 1 % of the continuous beam
 //! (pinned-pinned −0.7 %; a clamped span at f_m, 1.5 L_m long, gets four pieces, −0.3 %),
-//! and lower modes closer still. E is the cold modulus of the FE model, I the tube's, m the
-//! mass per length (pipe, contents, insulation).
+//! and lower modes closer still; `crates/cli/tests/mass_points.rs` checks a clamped pipe
+//! span against Blevins and the converged Timoshenko beam. E is the cold modulus of the FE
+//! model, I the tube's, m the mass per length (pipe, contents, insulation).
 //!
 //! `mass_points` at the top of the model file: `"auto"` (the default) inserts them at
 //! f_m = max(33 Hz, the highest `cutoff`) when the model declares a modal, harmonic, time
-//! history or response spectrum analysis, and not in a static-only model; `"none"` never; a frequency (`"50 Hz"`)
-//! always, at that frequency. Bends keep their mass at their tangent (and mid) nodes.
+//! history or response spectrum analysis, and not in a static-only model; `"none"` never;
+//! a frequency (`"50 Hz"`) always, at that frequency. Bends keep their mass at their
+//! tangent (and mid) nodes.
 //!
 //! Mass points are ordinary nodes of the model (reported, drawn and code-checked: the
 //! mid-span of a simply supported span is where its sustained moment peaks), numbered after
