@@ -80,6 +80,10 @@ pub(crate) fn krylov_schur(
     let mut x = Mat::<f64>::zeros(n, b);
     let mut w = Mat::<f64>::zeros(n, b);
     let mut mw = Mat::<f64>::zeros(n, b);
+    // `M` times the unexpanded block `v[:, e..e + b]` when known: the M-image that
+    // `orthonormalize_block` carries along (not after fresh vectors were put in)
+    let mut mx = Mat::<f64>::zeros(n, b);
+    let mut mx_valid = false;
 
     // start block in range(Op), orthogonal to the locked vectors
     fill_fresh(
@@ -99,7 +103,7 @@ pub(crate) fn krylov_schur(
         // ---- expand until the basis is full
         while j <= mmax {
             x.copy_from(v.as_ref().subcols(e, b));
-            op.apply(x.as_ref(), w.as_mut());
+            op.apply_given(x.as_ref(), mx_valid.then(|| mx.as_ref()), w.as_mut());
             op.m.mul(w.as_ref(), mw.as_mut());
             let scale = col_m_norm_max(w.as_ref(), mw.as_ref());
             if locked.ncols() > 0 {
@@ -128,8 +132,14 @@ pub(crate) fn krylov_schur(
             }
             let (r, deficient) = orthonormalize_block(w.as_mut(), mw.as_mut(), scale, 1e-11);
             copy_cols(w.as_ref(), v.as_mut().subcols_mut(j, b));
-            if !deficient.is_empty() {
+            if deficient.is_empty() {
+                // the new block is the next one expanded; the thick restart moves it
+                // unchanged, so its M-image stays valid across a restart
+                std::mem::swap(&mut mx, &mut mw);
+                mx_valid = true;
+            } else {
                 fill_fresh(op, &mut rng, locked, &mut v, j, b, &deficient)?;
+                mx_valid = false;
             }
             r_last = r;
             e = j;

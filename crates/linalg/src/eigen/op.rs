@@ -135,6 +135,25 @@ impl<'a> ShiftInvert<'a> {
         self.solves += x.ncols();
     }
 
+    /// `W = Op X` when `MX = M X` is known already (the Lanczos block just M-orthonormalised
+    /// carries its M-image): without a reduction the product with `M` is skipped; with one
+    /// `Op` has no product with `M` anyway.
+    pub(crate) fn apply_given(
+        &mut self,
+        x: MatRef<'_, f64>,
+        mx: Option<MatRef<'_, f64>>,
+        mut w: MatMut<'_, f64>,
+    ) {
+        match (self.reduction, mx) {
+            (None, Some(mx)) => {
+                w.copy_from(mx);
+                self.factor.solve_mat(w.as_mut());
+                self.solves += x.ncols();
+            }
+            _ => self.apply(x, w),
+        }
+    }
+
     /// Full-space vectors of the columns of `x` (Lanczos space → DOFs) into `out`: a copy
     /// without a reduction, otherwise `(K − σM)⁻¹ [D^{1/2} x; 0]` (eigenvectors up to their
     /// scale).
