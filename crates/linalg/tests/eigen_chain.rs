@@ -277,15 +277,7 @@ fn sparse_path_with_low_rank_mass() {
 #[test]
 fn dense_path_with_a_wide_spectrum() {
     let n = 150;
-    let k0 = 1.0e6;
-    let mut t = Vec::new();
-    for i in 0..n {
-        t.push((i, i, 2.0 * k0));
-        if i > 0 {
-            t.push((i, i - 1, -k0));
-        }
-    }
-    let k = SymSparse::from_lower_triplets(n, &t).unwrap();
+    let (k, _) = chain(n, 1.0e6, 1.0);
     let masses: Vec<f64> = (0..n)
         .map(|i| if i % 2 == 0 { 1.0 } else { 1e-8 })
         .collect();
