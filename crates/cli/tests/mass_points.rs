@@ -158,7 +158,6 @@ fn mass_points_lie_on_the_pipe_and_keep_its_mass() {
     assert!((total(&auto) / total(&none) - 1.0).abs() < 1e-12);
     assert!((auto.total_length() - 8.0).abs() < 1e-12);
     assert!(auto.summary().contains("Mass points: 4 on straight pipe"));
-    assert_eq!(auto.node_name(3), "22 (on 10–20)");
     assert_eq!(auto.piping.supports[0].kind, SupportType::Anchor);
 }
 

@@ -95,18 +95,6 @@ impl Model {
         }
     }
 
-    /// Where a node is, for reports: its label, and for a mass point the pipe it lies on
-    /// (`1003 (on 40–50)`).
-    pub fn node_name(&self, ix: usize) -> String {
-        let label = self.structure.nodes[ix].label;
-        match self.piping.nodes.get(ix).map(|n| n.origin) {
-            Some(crate::piping::NodeOrigin::MassPoint { from, to }) => {
-                format!("{label} (on {from}–{to})")
-            }
-            _ => format!("{label}"),
-        }
-    }
-
     /// Masses by category, kg.
     pub fn mass_totals(&self) -> MassTotals {
         let mut t = MassTotals::default();

@@ -92,6 +92,25 @@ pub struct MassPerLength {
     pub insulation: f64,
 }
 
+impl MassPerLength {
+    /// Of a tube of outside diameter `od` and nominal wall `wall` (m): pipe ρ_s·π(D² − d²)/4,
+    /// contents ρ_f·πd²/4, insulation ρ_i·π((D + 2t_i)² − D²)/4, with d = D − 2T; densities
+    /// kg/m³, insulation thickness `t_i` m.
+    pub fn of_tube(od: f64, wall: f64, rho_s: f64, rho_f: f64, t_i: f64, rho_i: f64) -> Self {
+        let q = std::f64::consts::PI / 4.0;
+        let d_in = od - 2.0 * wall;
+        MassPerLength {
+            pipe: rho_s * q * (od * od - d_in * d_in),
+            contents: rho_f * q * d_in * d_in,
+            insulation: rho_i * q * ((od + 2.0 * t_i).powi(2) - od * od),
+        }
+    }
+
+    pub fn total(&self) -> f64 {
+        self.pipe + self.contents + self.insulation
+    }
+}
+
 /// Per FE element.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ElementPiping {

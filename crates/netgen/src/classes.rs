@@ -87,24 +87,29 @@ pub fn max_element_mm(class: &LineClass) -> i64 {
 }
 
 /// Longest straight piece of the class for `pipedyn-model`'s mass-point rule at 33 Hz, m
-/// (`None` if its pipe size or material is not in the model's tables). Mass per length as
-/// the model computes it: steel ρ_s·π(D² − d²)/4, contents ρ_f·πd²/4, insulation
-/// ρ_i·π((D + 2t_i)² − D²)/4; E at the 21 °C installation temperature.
+/// (`None` if its pipe size or material is not in the model's tables), with the model's own
+/// tube mass per length and section; E at the 21 °C installation temperature.
 pub fn mass_point_piece_m(class: &LineClass) -> Option<f64> {
     use pipedyn_model::data::{materials, pipes};
     let size = pipes::lookup(class.nps, class.schedule).ok()?;
     let (od, wall) = size.od_wall_m(pipedyn_units::UnitSystem::SI);
     let mat = materials::find(class.material)?;
     let e = mat.modulus(21.0).ok()?;
-    let id = od - 2.0 * wall;
-    let quarter_pi = std::f64::consts::PI / 4.0;
-    let t_i = class.insulation_mm * 1e-3;
-    let m = mat.density * quarter_pi * (od * od - id * id)
-        + class.fluid_density * quarter_pi * id * id
-        + INSULATION_DENSITY * quarter_pi * ((od + 2.0 * t_i).powi(2) - od * od);
-    let i = quarter_pi / 16.0 * (od.powi(4) - id.powi(4));
+    let m = pipedyn_model::MassPerLength::of_tube(
+        od,
+        wall,
+        mat.density,
+        class.fluid_density,
+        class.insulation_mm * 1e-3,
+        INSULATION_DENSITY,
+    );
+    let i = pipedyn_fem::Section::tube("", od, wall).iy;
     let f = pipedyn_model::validate::DEFAULT_FREQUENCY_HZ;
-    Some(0.5 * pipedyn_model::validate::span_of_frequency(e * i, m, f))
+    Some(pipedyn_model::validate::mass_point_max_piece(
+        e * i,
+        m.total(),
+        f,
+    ))
 }
 
 /// Weight of a valve with its two weld-neck flanges, kg, and its face-to-face length, mm.

@@ -96,23 +96,18 @@ pub(crate) fn all_finite_modes(
     // θ descending = λ ascending; keep that order
     let mut order: Vec<usize> = (0..keep.len()).collect();
     order.sort_by(|&a, &b| th[keep[b]].total_cmp(&th[keep[a]]));
-    let phi = Mat::<f64>::from_fn(n, keep.len(), |i, c| phi[(i, order[c])]);
+    let mut vectors = Mat::<f64>::from_fn(n, keep.len(), |i, c| phi[(i, order[c])]);
     let lambda: Vec<f64> = order.iter().map(|&c| sigma + 1.0 / th[keep[c]]).collect();
     // Rayleigh–Ritz on the lowest `refine` vectors only: over the whole basis its projected
     // K carries the largest eigenvalue, and its rounding (ε·λ_max) swamps the lowest modes
     // when the spectrum spans many decades (short Timoshenko pieces with rotary inertia:
-    // measured λ_max/λ_1 ≈ 1e9 and a residual of 3e-4 on mode 1 before this restriction)
+    // measured λ_max/λ_1 ≈ 1e9 and a residual of 3e-4 on mode 1 before this restriction).
+    // The refined pairs replace the first columns; the rest keep λ = σ + 1/θ.
     let refine = refine.min(lambda.len());
-    let r = rayleigh_ritz(k, m, phi.subcols(0, refine));
+    let r = rayleigh_ritz(k, m, vectors.subcols(0, refine));
+    let nr = r.vectors.ncols();
+    vectors.subcols_mut(0, nr).copy_from(&r.vectors);
     let mut values = r.values;
-    let mut vectors = Mat::<f64>::zeros(n, lambda.len());
-    vectors
-        .subcols_mut(0, r.vectors.ncols())
-        .copy_from(&r.vectors);
-    for c in r.vectors.ncols()..lambda.len() {
-        vectors.col_mut(c).copy_from(phi.col(c));
-    }
-    values.extend_from_slice(&lambda[r.vectors.ncols()..]);
-    vectors.truncate(n, values.len());
+    values.extend_from_slice(&lambda[nr..]);
     Ok((values, vectors))
 }

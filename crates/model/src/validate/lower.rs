@@ -21,7 +21,6 @@ use pipedyn_fem::{
     Structure,
 };
 use std::collections::HashMap;
-use std::f64::consts::PI;
 
 pub struct Lowered {
     pub structure: Structure,
@@ -32,17 +31,10 @@ pub struct Lowered {
     pub node_ix: HashMap<u32, NodeIx>,
 }
 
-/// Mass per length of a tube by category (see [`MassPerLength`]): pipe ρ_s·π(D² − d²)/4,
-/// contents ρ_f·πd²/4, insulation ρ_i·π((D + 2t_i)² − D²)/4, with d = D − 2T nominal.
+/// Mass per length of a run's tube by category ([`MassPerLength::of_tube`], nominal wall).
 pub fn mass_per_length(s: &SectionInfo, m: &MaterialInfo, run: &Run) -> MassPerLength {
-    let d_out = s.od;
-    let d_in = s.od - 2.0 * s.wall;
     let (t_i, rho_i) = run.props.insulation;
-    MassPerLength {
-        pipe: m.density * PI / 4.0 * (d_out * d_out - d_in * d_in),
-        contents: run.props.fluid_density * PI / 4.0 * d_in * d_in,
-        insulation: rho_i * PI / 4.0 * ((d_out + 2.0 * t_i).powi(2) - d_out * d_out),
-    }
+    MassPerLength::of_tube(s.od, s.wall, m.density, run.props.fluid_density, t_i, rho_i)
 }
 
 struct Builder<'a> {

@@ -40,7 +40,7 @@ use super::lower::Lowered;
 use crate::error::{ErrorKind, ModelError};
 use crate::piping::{NodeOrigin, NodePiping};
 use crate::raw::RawModel;
-use pipedyn_fem::{Element, ElementKind, Node, NodeIx, Structure};
+use pipedyn_fem::{Element, ElementKind, MaterialIx, Node, NodeIx, SectionIx, Structure};
 use pipedyn_units::Kind;
 use std::f64::consts::PI;
 
@@ -58,14 +58,20 @@ pub fn span_of_frequency(ei: f64, m: f64, f: f64) -> f64 {
     ((PI / (2.0 * f)) * (ei / m).sqrt()).sqrt()
 }
 
+/// Longest straight piece for mass modelling frequency `f` Hz, m: half
+/// [`span_of_frequency`] (two pieces per half-wave of every mode up to `f`).
+pub fn max_piece(ei: f64, m: f64, f: f64) -> f64 {
+    0.5 * span_of_frequency(ei, m, f)
+}
+
 /// Number of equal pieces a straight pipe of `length` m is cut into for mass modelling
-/// frequency `f` Hz: pieces no longer than half [`span_of_frequency`]. One piece for a
-/// massless or non-finite case.
+/// frequency `f` Hz: pieces no longer than [`max_piece`]. One piece for a massless or
+/// non-finite case.
 pub fn pieces(length: f64, ei: f64, m: f64, f: f64) -> usize {
     if !(m > 0.0 && ei > 0.0 && f > 0.0 && length > 0.0) {
         return 1;
     }
-    let piece = 0.5 * span_of_frequency(ei, m, f);
+    let piece = max_piece(ei, m, f);
     let n = (length / piece * (1.0 - 1e-9)).ceil();
     if n.is_finite() {
         (n as usize).clamp(1, 10_000)
@@ -118,18 +124,12 @@ pub fn frequency(ctx: &Ctx, raw: &RawModel) -> Result<Option<f64>, ModelError> {
 }
 
 /// EI (N·m², the weaker plane) and mass per length (kg/m) of a beam of the FE deck.
-fn beam_props(st: &Structure, kind: &ElementKind) -> Option<(f64, f64)> {
-    let ElementKind::Beam {
-        section, material, ..
-    } = kind
-    else {
-        return None;
-    };
+fn beam_props(st: &Structure, section: SectionIx, material: MaterialIx) -> (f64, f64) {
     let s = &st.sections[section.0];
     let mat = &st.materials[material.0];
     let ei = mat.e * s.iy.min(s.iz);
     let m = mat.density * s.area + s.added_mass_per_length;
-    Some((ei, m))
+    (ei, m)
 }
 
 /// Cuts every straight element of the lowered model into [`pieces`] at frequency `f` Hz.
@@ -142,17 +142,29 @@ pub fn insert(low: &mut Lowered, f: f64) -> usize {
     let old_run = std::mem::take(&mut low.element_run);
     let mut inserted = 0;
     for ((el, pip), run) in old_elements.into_iter().zip(old_piping).zip(old_run) {
-        let n = match beam_props(st, &el.kind) {
-            Some((ei, m)) => pieces(pip.length, ei, m, f),
-            None => 1,
-        };
-        let (a, b, section, material, orient) = match el.kind {
+        let (a, b, section, material, orient, n) = match el.kind {
             ElementKind::Beam {
                 nodes: [a, b],
                 section,
                 material,
                 orient,
-            } if n > 1 => (a, b, section, material, orient),
+            } => {
+                let (ei, m) = beam_props(st, section, material);
+                match pieces(pip.length, ei, m, f) {
+                    1 => {
+                        push(
+                            st,
+                            &mut low.elements,
+                            &mut low.element_run,
+                            el.kind,
+                            pip,
+                            run,
+                        );
+                        continue;
+                    }
+                    n => (a, b, section, material, orient, n),
+                }
+            }
             kind => {
                 push(st, &mut low.elements, &mut low.element_run, kind, pip, run);
                 continue;

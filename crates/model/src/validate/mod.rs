@@ -20,7 +20,7 @@ mod transient;
 
 pub use bends::flexibility;
 pub use lower::mass_per_length;
-pub use mass_points::{pieces as mass_point_pieces, span_of_frequency, DEFAULT_FREQUENCY_HZ};
+pub use mass_points::{max_piece as mass_point_max_piece, DEFAULT_FREQUENCY_HZ};
 pub use runs::b16_9_radius;
 
 use crate::error::{ErrorKind, ModelError};
