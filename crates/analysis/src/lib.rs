@@ -8,6 +8,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod damping;
+pub mod end_forces;
 pub mod error;
 pub mod finite;
 pub mod harmonic;

@@ -160,7 +160,6 @@ pub(crate) struct Collector<'a> {
     /// Σ applied forces per direction (complex).
     applied: [(f64, f64); 3],
     mass: crate::support_loads::MassSums,
-    n_elements: usize,
     envelope: Vec<[Peak; 12]>,
     governing: Vec<[GoverningEnd; 2]>,
     equilibrium: crate::support_loads::DynamicEquilibrium,
@@ -189,7 +188,6 @@ impl<'a> Collector<'a> {
             base,
             applied,
             mass: crate::support_loads::MassSums::new(d),
-            n_elements: s.elements.len(),
             envelope: vec![
                 [Peak {
                     frequency_hz: 0.0,
@@ -268,11 +266,8 @@ impl<'a> Collector<'a> {
             })
             .collect();
         if let Some(f) = frequency_hz {
-            for e in 0..self.n_elements {
-                let (a, b) = (
-                    element_end_forces(sys, e, u.0),
-                    element_end_forces(sys, e, u.1),
-                );
+            let parts = crate::end_forces::deck_end_forces(sys, &[u.0, u.1]);
+            for (e, (a, b)) in parts[0].iter().zip(&parts[1]).enumerate() {
                 for end in 0..2 {
                     let r = 6 * end..6 * end + 6;
                     self.governing[e][end].offer(f, &a[r.clone()], &b[r]);

@@ -131,7 +131,7 @@ pub fn solve(
     // per mode the held rows K_sf φ − ω² M_sf φ: the elastic force and the inertia of the
     // mass coupled to the supports (consistent mass), ü_tot = −ω² u in the mode; the modes
     // in parallel
-    let shape_responses: Vec<Vec<f64>> = modal
+    let helds: Vec<Vec<f64>> = modal
         .free_shapes
         .par_iter()
         .zip(modal.modes.par_iter())
@@ -142,8 +142,14 @@ pub fn solve(
             held.iter_mut()
                 .zip(&inertia)
                 .for_each(|(h, i)| *h -= w2 * i);
-            response::with_held(s, d, phi, &held).flatten()
+            held
         })
+        .collect();
+    let phis: Vec<&[f64]> = modal.free_shapes.iter().map(|v| v.as_slice()).collect();
+    let held_refs: Vec<&[f64]> = helds.iter().map(|v| v.as_slice()).collect();
+    let shape_responses: Vec<Vec<f64>> = response::many(s, d, &phis, &held_refs)
+        .into_par_iter()
+        .map(|r| r.flatten())
         .collect();
     let n_q_all = shape_responses.first().map_or(0, |q| q.len());
     let reaction_offset = 6 * s.nodes.len() + 12 * s.elements.len();
@@ -483,16 +489,21 @@ fn missing_mass(
     mm: MissingMass,
 ) -> Vec<f64> {
     let mut res = mm.load.to_vec();
-    let mut mphi = vec![0.0; res.len()];
     let (mut r_f, r_s) = crate::support_loads::rigid(d, mm.direction);
+    // Σ Γᵢ M φᵢ = M (Σ Γᵢ φᵢ): one product with the mass matrix instead of one per mode
+    let mut modal_part = vec![0.0; res.len()];
     for (phi, g) in modal.free_shapes.iter().zip(mm.gamma) {
-        d.m.ff.mul_vec(phi, &mut mphi);
-        for (r, m) in res.iter_mut().zip(&mphi) {
-            *r -= g * m;
+        for (m, v) in modal_part.iter_mut().zip(phi) {
+            *m += g * v;
         }
-        for (r, v) in r_f.iter_mut().zip(phi) {
-            *r -= g * v;
-        }
+    }
+    let mut m_modal = vec![0.0; res.len()];
+    d.m.ff.mul_vec(&modal_part, &mut m_modal);
+    for (r, m) in res.iter_mut().zip(&m_modal) {
+        *r -= m;
+    }
+    for (r, v) in r_f.iter_mut().zip(&modal_part) {
+        *r -= v;
     }
     res.iter_mut().for_each(|r| *r *= mm.zpa);
     chol.solve_in_place(&mut res);

@@ -2,7 +2,8 @@
 //! element end forces and support loads, flattened for combination quantity by quantity.
 
 use crate::modal::DynamicSystem;
-use pipedyn_fem::{LoadCase, NodeIx, Structure};
+use pipedyn_fem::{NodeIx, Structure};
+use rayon::prelude::*;
 use serde::Serialize;
 
 #[derive(Debug, Clone, Serialize)]
@@ -75,23 +76,43 @@ pub(crate) fn support_nodes(s: &Structure, d: &DynamicSystem) -> Vec<usize> {
 /// Response quantities of the free-DOF displacement vector `u` (no element loads), with
 /// the held rows of the support loads given (`held[slot]`).
 pub(crate) fn with_held(s: &Structure, d: &DynamicSystem, u: &[f64], held: &[f64]) -> ResponseSet {
+    many(s, d, &[u], &[held])
+        .pop()
+        .expect("one vector, one response set")
+}
+
+/// [`with_held`] for several vectors (the modes), each element's end-force matrix built
+/// once for all of them ([`crate::end_forces::deck_end_forces`]).
+pub(crate) fn many(
+    s: &Structure,
+    d: &DynamicSystem,
+    us: &[&[f64]],
+    helds: &[&[f64]],
+) -> Vec<ResponseSet> {
     let dofs = &d.system.dofs;
     let zero_held = vec![0.0; dofs.n_held()];
-    let all = dofs.expand(u, &zero_held);
-    let element_forces =
-        crate::statics::recover::element_forces(s, &d.system, &LoadCase::default(), &all);
-    let reactions = support_nodes(s, d)
-        .into_iter()
-        .map(|node| {
-            (
-                NodeIx(node),
-                crate::support_loads::node_load(&d.system, NodeIx(node), Some(u), held),
-            )
+    let supports = support_nodes(s, d);
+    let forces = crate::end_forces::deck_end_forces(&d.system, us);
+    us.par_iter()
+        .zip(helds.par_iter())
+        .zip(forces.into_par_iter())
+        .map(|((u, held), element_forces)| {
+            let mut all = dofs.expand(u, &zero_held);
+            all.truncate(d.system.mesh.n_deck_nodes);
+            let reactions = supports
+                .iter()
+                .map(|&node| {
+                    (
+                        NodeIx(node),
+                        crate::support_loads::node_load(&d.system, NodeIx(node), Some(u), held),
+                    )
+                })
+                .collect();
+            ResponseSet {
+                displacements: all,
+                element_forces,
+                reactions,
+            }
         })
-        .collect();
-    ResponseSet {
-        displacements: all[..d.system.mesh.n_deck_nodes].to_vec(),
-        element_forces,
-        reactions,
-    }
+        .collect()
 }

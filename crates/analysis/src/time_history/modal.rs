@@ -338,14 +338,8 @@ fn element_envelope(
     dt: f64,
 ) -> Vec<[Extreme; 12]> {
     let n_el = s.elements.len();
-    let per_shape: Vec<Vec<[f64; 12]>> = shapes
-        .par_iter()
-        .map(|sh| {
-            (0..n_el)
-                .map(|e| element_end_forces(&d.system, e, sh))
-                .collect()
-        })
-        .collect();
+    let per_shape = crate::end_forces::deck_end_forces(&d.system, shapes);
+    debug_assert!(per_shape.iter().all(|f| f.len() == n_el));
     let ex = extremes(rows, 12 * n_el, |q, r| per_shape[r][q / 12][q % 12], dt);
     ex.chunks_exact(12)
         .map(|c| std::array::from_fn(|k| c[k]))

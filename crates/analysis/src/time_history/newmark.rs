@@ -19,9 +19,7 @@
 use super::load::LoadPatterns;
 use super::output::*;
 use super::{step_check, TimeHistoryError, TimeHistoryParams};
-use crate::harmonic::{
-    dot, element_end_forces, free_eq, held_forces, support_load, supported_nodes, ResponseError,
-};
+use crate::harmonic::{dot, free_eq, held_forces, support_load, supported_nodes, ResponseError};
 use crate::modal::{DynamicSystem, ModalResult};
 use crate::support_loads::{held_ground_inertia, held_inertia, DynamicEquilibrium, MassSums};
 use pipedyn_fem::{Eq, NodeIx, Structure};
@@ -222,6 +220,8 @@ struct Recorder {
     hist_eq: Vec<Option<usize>>,
     elements: Vec<ElementHistory>,
     envelope: Vec<[Extreme; 12]>,
+    /// Every element's end-force rows, built once for the recovery at every step.
+    end_forces: crate::end_forces::EndForceMatrices,
     equilibrium: DynamicEquilibrium,
     mass: MassSums,
     /// `K_ff r_f,k` per direction (stiffness-proportional damping of a rigid translation).
@@ -302,6 +302,7 @@ impl Recorder {
                 })
                 .collect(),
             envelope: vec![[Extreme::ZERO; 12]; s.elements.len()],
+            end_forces: crate::end_forces::EndForceMatrices::new(&d.system),
             equilibrium: DynamicEquilibrium::default(),
             mass: MassSums::new(d),
             k_rigid,
@@ -382,14 +383,14 @@ impl Recorder {
             h.values.push(eq.map_or(0.0, |i| u[i]));
         }
         for e in &mut self.elements {
-            let f = element_end_forces(&d.system, e.element.0, u);
+            let f = self.end_forces.element(e.element.0, u);
             for (m, &v) in e.maxima.iter_mut().zip(&f) {
                 m.update(v, t);
             }
             e.forces.push(f);
         }
         for (e, env) in self.envelope.iter_mut().enumerate() {
-            let f = element_end_forces(&d.system, e, u);
+            let f = self.end_forces.element(e, u);
             for (m, &v) in env.iter_mut().zip(&f) {
                 m.update(v, t);
             }

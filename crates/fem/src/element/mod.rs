@@ -72,6 +72,27 @@ pub trait Element {
         }
         local
     }
+
+    /// The internal end forces as a linear map of the global end displacements:
+    /// `end_forces(u, 0) = E u` with `E = S T K` (K the global stiffness, T the rotation of
+    /// each end's vectors to its local axes, S the sign of the positive-face convention,
+    /// −1 on end i's six rows). Many displacement vectors (modes, the real and imaginary
+    /// parts of a harmonic response) are then recovered from one build of the element
+    /// (Przemieniecki, *Theory of Matrix Structural Analysis* (1968), §6.3: element forces
+    /// `S = k T u` from the element stiffness in local axes).
+    fn end_force_matrix(&self) -> Mat12 {
+        let k = self.stiffness();
+        let frames = self.frames();
+        let mut e = [[0.0; 12]; 12];
+        for j in 0..12 {
+            let col: Vec12 = std::array::from_fn(|i| k[i][j]);
+            let local = vec_to_local(&col, [&frames[0], &frames[1]]);
+            for i in 0..12 {
+                e[i][j] = if i < 6 { -local[i] } else { local[i] };
+            }
+        }
+        e
+    }
 }
 
 /// The stiffness of a two-node element expressed by its 6×6 stiffness `kjj` of end j

@@ -1,0 +1,149 @@
+//! Internal end forces of every deck element for many displacement vectors.
+//!
+//! A modal superposition (response spectrum, time history), a harmonic response or a direct
+//! time integration needs the end forces of every element for many displacement vectors
+//! (mode shapes, real and imaginary parts, time steps). The end forces are linear in the end
+//! displacements, `f = E u` with `E = S T K`
+//! ([`pipedyn_fem::element::Element::end_force_matrix`]; Przemieniecki, *Theory of Matrix
+//! Structural Analysis* (1968), §6.3), so each element's `E` is built once and applied to
+//! every vector, instead of rebuilding the element's stiffness for each one:
+//! [`deck_end_forces`] goes element by element through a set of vectors (nothing kept), and
+//! [`EndForceMatrices`] keeps every element's rows for vectors that come one at a time.
+//!
+//! The vectors are on the free DOFs; held DOFs are at zero (displacements relative to the
+//! supports). No element equivalent loads: dynamic loads are nodal (forces, or the inertia
+//! of a base excitation, which the mass matrix already puts on the nodes).
+
+use pipedyn_fem::{Eq, System};
+use rayon::prelude::*;
+
+/// Deck elements per parallel task.
+const CHUNK: usize = 256;
+
+/// Marks a held DOF in [`DeckRows::eqs`].
+const HELD: u32 = u32::MAX;
+
+/// The end-force rows of one deck element: end i's six rows act on its first mesh piece's
+/// twelve end DOFs, end j's on its last piece's (the same piece for an unsplit element).
+#[derive(Debug, Clone)]
+struct DeckRows {
+    rows: [[f64; 12]; 12],
+    /// Free equation of each end DOF of the first piece (`eqs[0]`) and the last (`eqs[1]`).
+    eqs: [[u32; 12]; 2],
+}
+
+impl DeckRows {
+    fn new(system: &System, e: usize) -> DeckRows {
+        let range = system.mesh.pieces[e].clone();
+        let piece = |me: usize| {
+            let el = &system.mesh.elements[me];
+            let eqs = std::array::from_fn(|k| match system.dofs.eq(el.nodes[k / 6], k % 6) {
+                Eq::Free(i) => u32::try_from(i).expect("fewer than 2³² equations"),
+                Eq::Held(_) => HELD,
+            });
+            (el.model.as_element().end_force_matrix(), eqs)
+        };
+        let (mut rows, first) = piece(range.start);
+        let last = if range.len() == 1 {
+            first
+        } else {
+            let (m, eqs) = piece(range.end - 1);
+            rows[6..].copy_from_slice(&m[6..]);
+            eqs
+        };
+        DeckRows {
+            rows,
+            eqs: [first, last],
+        }
+    }
+
+    /// The twelve end forces for the free-DOF vector `u`.
+    fn apply(&self, u: &[f64]) -> [f64; 12] {
+        let gather = |eqs: &[u32; 12]| -> [f64; 12] {
+            std::array::from_fn(|k| {
+                if eqs[k] == HELD {
+                    0.0
+                } else {
+                    u[eqs[k] as usize]
+                }
+            })
+        };
+        let ui = gather(&self.eqs[0]);
+        let uj = if self.eqs[1] == self.eqs[0] {
+            ui
+        } else {
+            gather(&self.eqs[1])
+        };
+        std::array::from_fn(|r| {
+            let x = if r < 6 { &ui } else { &uj };
+            let row = &self.rows[r];
+            (0..12).map(|k| row[k] * x[k]).sum()
+        })
+    }
+}
+
+/// End forces of every deck element (end i from its first mesh piece, end j from its
+/// last; each end in its local axes N, V_y, V_z, T, M_y, M_z, as in the static results)
+/// for each free-DOF vector of `vectors`: `out[v][e]`. Equal to evaluating
+/// `Element::end_forces(u_e, 0)` vector by vector, to rounding (the product is summed in
+/// another order); the same bits on any thread count.
+pub fn deck_end_forces(system: &System, vectors: &[&[f64]]) -> Vec<Vec<[f64; 12]>> {
+    let n_el = system.mesh.pieces.len();
+    let n_v = vectors.len();
+    if n_v == 0 {
+        return Vec::new();
+    }
+    // element-major chunks: chunk[(e − e0)·n_v + v]
+    let chunks: Vec<Vec<[f64; 12]>> = (0..n_el)
+        .step_by(CHUNK)
+        .collect::<Vec<_>>()
+        .par_iter()
+        .map(|&e0| {
+            let e1 = (e0 + CHUNK).min(n_el);
+            let mut out = Vec::with_capacity((e1 - e0) * n_v);
+            for e in e0..e1 {
+                let rows = DeckRows::new(system, e);
+                out.extend(vectors.iter().map(|u| rows.apply(u)));
+            }
+            out
+        })
+        .collect();
+    let mut per_vector = vec![Vec::with_capacity(n_el); n_v];
+    for forces in chunks.iter().flat_map(|c| c.chunks_exact(n_v)) {
+        for (pv, f) in per_vector.iter_mut().zip(forces) {
+            pv.push(*f);
+        }
+    }
+    per_vector
+}
+
+/// Every deck element's end-force rows, kept for vectors that arrive one at a time (the
+/// steps of a direct integration): about 1.3 kB per element.
+#[derive(Debug, Clone)]
+pub struct EndForceMatrices {
+    elements: Vec<DeckRows>,
+}
+
+impl EndForceMatrices {
+    pub fn new(system: &System) -> EndForceMatrices {
+        EndForceMatrices {
+            elements: (0..system.mesh.pieces.len())
+                .into_par_iter()
+                .map(|e| DeckRows::new(system, e))
+                .collect(),
+        }
+    }
+
+    /// End forces of deck element `e` for the free-DOF vector `u` (as [`deck_end_forces`]).
+    pub fn element(&self, e: usize, u: &[f64]) -> [f64; 12] {
+        self.elements[e].apply(u)
+    }
+
+    pub fn len(&self) -> usize {
+        self.elements.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.elements.is_empty()
+    }
+}
