@@ -13,10 +13,11 @@ use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 use rayon::prelude::*;
 
-/// Quantities per parallel task and steps per block: the block of products, 512 × 128
-/// values (0.5 MB), stays in L2 while it is scanned.
+/// Quantities per parallel task and steps per block: the block of products, 512 × 256
+/// values (1 MB), stays in a core's L2 while it is scanned, and the coefficients are
+/// packed by the GEMM once per 256 steps (with 128 steps the packing was 5 % of the time).
 const Q_BLOCK: usize = 512;
-const T_BLOCK: usize = 128;
+const T_BLOCK: usize = 256;
 
 /// The extreme of one quantity: the signed value of largest magnitude and its first step
 /// (`(0.0, 0)` when every value is zero).
@@ -54,6 +55,7 @@ pub fn product_extremes(
             let mut buf = Mat::<f64>::zeros(m, T_BLOCK.min(n_t));
             let mut best_abs = vec![0.0_f64; m];
             let mut best = vec![zero; m];
+            let mut block_max = vec![0.0_f64; m];
             for t0 in (0..n_t).step_by(T_BLOCK) {
                 let nt = T_BLOCK.min(n_t - t0);
                 matmul(
@@ -64,26 +66,48 @@ pub fn product_extremes(
                     1.0,
                     Par::Seq,
                 );
-                for k in 0..nt {
-                    let col = buf
-                        .col(k)
+                let col = |k: usize| {
+                    buf.col(k)
                         .try_as_col_major()
                         .expect("a column of a faer Mat is contiguous")
-                        .as_slice();
-                    for ((v, a), b) in col.iter().zip(&mut best_abs).zip(&mut best) {
-                        if v.abs() > *a {
-                            *a = v.abs();
-                            *b = RowExtreme {
-                                value: *v,
-                                step: t0 + k,
-                            };
-                        }
+                        .as_slice()
+                };
+                // the block's largest magnitude of each quantity (a branch-free max, in the
+                // machine's vector units), then the first step reaching it, looked for only
+                // where the block beats the running maximum: the same step and value as a
+                // step-by-step scan with "strictly larger replaces"
+                block_max.fill(0.0);
+                pulp::Arch::new().dispatch(|| {
+                    for k in 0..nt {
+                        column_max(&mut block_max, col(k));
+                    }
+                });
+                for (q, (&bm, a)) in block_max.iter().zip(&mut best_abs).enumerate() {
+                    if bm > *a {
+                        let k = (0..nt)
+                            .find(|&k| col(k)[q].abs() == bm)
+                            .expect("the block's maximum is one of its values");
+                        *a = bm;
+                        best[q] = RowExtreme {
+                            value: col(k)[q],
+                            step: t0 + k,
+                        };
                     }
                 }
             }
             best
         })
         .collect()
+}
+
+/// `m[q] = max(m[q], |x[q]|)`, written so that it vectorises (no NaN handling: the
+/// values are finite).
+#[inline(always)]
+fn column_max(m: &mut [f64], x: &[f64]) {
+    for (m, x) in m.iter_mut().zip(x) {
+        let a = x.abs();
+        *m = if a > *m { a } else { *m };
+    }
 }
 
 #[cfg(test)]
@@ -96,7 +120,7 @@ mod tests {
     #[allow(clippy::needless_range_loop)] // the reference sums, written as the definition
     fn matches_the_direct_sums() {
         let n_r = 7;
-        let n_t = 300; // 2 full step blocks and a partial one
+        let n_t = 2 * T_BLOCK + 44; // 2 full step blocks and a partial one
         let n_q = 1100; // 2 full quantity blocks and a partial one
         let rows: Vec<Vec<f64>> = (0..n_r)
             .map(|r| {
@@ -147,5 +171,41 @@ mod tests {
         );
         assert!(negative > 0, "some extremes are negative");
         assert!(product_extremes(3, c, &[]).iter().all(|e| e.value == 0.0));
+    }
+
+    /// Exact ties keep the first step, within a block and across blocks: one row of
+    /// ±1, 0 and ±2 values placed in different step blocks.
+    #[test]
+    fn ties_keep_the_first_step() {
+        let n_t = 3 * T_BLOCK;
+        let mut row = vec![0.0; n_t];
+        row[3] = -1.0;
+        row[7] = 1.0; // ties with step 3
+        row[T_BLOCK + 5] = 2.0; // beats them in the second block
+        row[T_BLOCK + 9] = -2.0; // ties, later
+        row[2 * T_BLOCK + 1] = 2.0; // ties in a later block
+        let ex = product_extremes(2, |q, _| if q == 0 { 1.0 } else { -0.5 }, &[&row]);
+        assert_eq!(
+            ex[0],
+            RowExtreme {
+                value: 2.0,
+                step: T_BLOCK + 5
+            }
+        );
+        assert_eq!(
+            ex[1],
+            RowExtreme {
+                value: -1.0,
+                step: T_BLOCK + 5
+            }
+        );
+        let first_block = product_extremes(1, |_, _| 1.0, &[&row[..T_BLOCK]]);
+        assert_eq!(
+            first_block[0],
+            RowExtreme {
+                value: -1.0,
+                step: 3
+            }
+        );
     }
 }
