@@ -57,6 +57,33 @@ impl DeckRows {
         }
     }
 
+    /// The twelve end displacements of one piece (`piece` 0: the first, whose rows are end
+    /// i's; 1: the last, end j's) for every vector, DOF-major: `u[k·n_v + v]`.
+    fn gather(&self, piece: usize, vectors: &[&[f64]], u: &mut [f64]) {
+        let n_v = vectors.len();
+        for (uk, &eq) in u.chunks_exact_mut(n_v).zip(&self.eqs[piece]) {
+            for (x, v) in uk.iter_mut().zip(vectors) {
+                *x = if eq == HELD { 0.0 } else { v[eq as usize] };
+            }
+        }
+    }
+
+    /// Rows `rows` of the end forces: `f[(r − rows.start)·n_v + v] = Σ_k E[r][k] · u[k·n_v + v]`,
+    /// the sum in [`apply`](Self::apply)'s order (the same bits).
+    #[inline(always)]
+    fn product(&self, rows: std::ops::Range<usize>, u: &[f64], f: &mut [f64]) {
+        let n_v = u.len() / 12;
+        for (r, fr) in rows.zip(f.chunks_exact_mut(n_v)) {
+            fr.fill(0.0);
+            for (k, uk) in u.chunks_exact(n_v).enumerate() {
+                let a = self.rows[r][k];
+                for (o, x) in fr.iter_mut().zip(uk) {
+                    *o += a * x;
+                }
+            }
+        }
+    }
+
     /// The twelve end forces for the free-DOF vector `u`.
     fn apply(&self, u: &[f64]) -> [f64; 12] {
         let gather = |eqs: &[u32; 12]| -> [f64; 12] {
@@ -100,10 +127,28 @@ pub fn deck_end_forces(system: &System, vectors: &[&[f64]]) -> Vec<Vec<[f64; 12]
         .par_iter()
         .map(|&e0| {
             let e1 = (e0 + CHUNK).min(n_el);
-            let mut out = Vec::with_capacity((e1 - e0) * n_v);
-            for e in e0..e1 {
+            let mut out = vec![[0.0; 12]; (e1 - e0) * n_v];
+            // the element's end displacements of every vector, DOF-major (u[k·n_v + v]),
+            // and its end forces, row-major (f[r·n_v + v]): the product runs along the
+            // vectors, contiguous, in the machine's vector units
+            let mut u = vec![0.0; 12 * n_v];
+            let mut f = vec![0.0; 12 * n_v];
+            for (e, out) in (e0..e1).zip(out.chunks_exact_mut(n_v)) {
                 let rows = DeckRows::new(system, e);
-                out.extend(vectors.iter().map(|u| rows.apply(u)));
+                rows.gather(0, vectors, &mut u);
+                if rows.eqs[1] == rows.eqs[0] {
+                    pulp::Arch::new().dispatch(|| rows.product(0..12, &u, &mut f));
+                } else {
+                    let (fi, fj) = f.split_at_mut(6 * n_v);
+                    pulp::Arch::new().dispatch(|| rows.product(0..6, &u, fi));
+                    rows.gather(1, vectors, &mut u);
+                    pulp::Arch::new().dispatch(|| rows.product(6..12, &u, fj));
+                }
+                for (r, fr) in f.chunks_exact(n_v).enumerate() {
+                    for (o, x) in out.iter_mut().zip(fr) {
+                        o[r] = *x;
+                    }
+                }
             }
             out
         })

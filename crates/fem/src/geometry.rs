@@ -84,25 +84,32 @@ pub fn skew(d: Vec3) -> Mat3 {
 
 /// `Tᵀ · K · T` for 12×12 matrices with `T = blockdiag(Λ, Λ, Λ, Λ)` given by one frame per
 /// node (a bend has a different frame at each end): transforms a local matrix to global.
+/// Only T's diagonal 3×3 blocks are multiplied (a quarter of the dense product's work);
+/// the terms are summed in the dense product's order, so the result is the same to the bit.
 pub fn rotate_to_global(k_local: &Mat12, frames: [&Frame; 2]) -> Mat12 {
-    let t = block_rotation(frames);
+    // T[k][j] for k in j's block: Λ_b[k % 3][j % 3], b = j / 3, Λ_b the frame of node b / 2
+    let lam = |b: usize| &frames[b / 2].0;
     let mut tmp = [[0.0; 12]; 12];
     // tmp = K T
     for i in 0..12 {
         for j in 0..12 {
+            let (b, c) = (j / 3, j % 3);
+            let l = lam(b);
             let mut s = 0.0;
-            for k in 0..12 {
-                s += k_local[i][k] * t[k][j];
+            for r in 0..3 {
+                s += k_local[i][3 * b + r] * l[r][c];
             }
             tmp[i][j] = s;
         }
     }
     let mut out = [[0.0; 12]; 12];
     for i in 0..12 {
+        let (b, c) = (i / 3, i % 3);
+        let l = lam(b);
         for j in 0..12 {
             let mut s = 0.0;
-            for k in 0..12 {
-                s += t[k][i] * tmp[k][j];
+            for r in 0..3 {
+                s += l[r][c] * tmp[3 * b + r][j];
             }
             out[i][j] = s;
         }
@@ -207,6 +214,41 @@ pub const GAUSS4: [(f64, f64); 4] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The block-wise `Tᵀ K T` equals the dense triple product term for term (the same
+    /// bits): a full non-symmetric K and a different frame at each end.
+    #[test]
+    fn rotate_to_global_equals_the_dense_product() {
+        let k: Mat12 = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                ((i * 12 + j) as f64 * 0.37).sin() * 1e6 + (i as f64) - (j as f64)
+            })
+        });
+        let a = Frame::from_x_and_reference([1.0, 2.0, 0.5], [0.0, 0.0, 1.0]).unwrap();
+        let b = Frame::from_x_and_reference([-0.3, 1.0, 2.0], [1.0, 0.0, 0.0]).unwrap();
+        let t = block_rotation([&a, &b]);
+        let mut tmp = [[0.0; 12]; 12];
+        for i in 0..12 {
+            for j in 0..12 {
+                let mut s = 0.0;
+                for m in 0..12 {
+                    s += k[i][m] * t[m][j];
+                }
+                tmp[i][j] = s;
+            }
+        }
+        let mut dense = [[0.0; 12]; 12];
+        for i in 0..12 {
+            for j in 0..12 {
+                let mut s = 0.0;
+                for m in 0..12 {
+                    s += t[m][i] * tmp[m][j];
+                }
+                dense[i][j] = s;
+            }
+        }
+        assert_eq!(rotate_to_global(&k, [&a, &b]), dense);
+    }
 
     #[test]
     fn default_frame_follows_the_format_rule() {

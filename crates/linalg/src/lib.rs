@@ -25,5 +25,5 @@ pub use extremes::{product_extremes, RowExtreme};
 pub use ldlt::{Inertia, Ldlt, ZERO_PIVOT_RTOL};
 pub use lu::{solve_complex_symmetric, Lu};
 pub use pattern::Pattern;
-pub use quadratic::quadratic_forms;
+pub use quadratic::{quadratic_forms, quadratic_forms_scaled};
 pub use sym_sparse::SymSparse;

@@ -20,60 +20,98 @@ const BLOCK: usize = 1024;
 /// `out[q] = Σ_ij a_qi P_ij a_qj`, `a_qi = scale[i] · cols[i][q]` (`abs`: `|cols[i][q]|`).
 /// `p` is `n × n`, row-major, symmetric; every column has `out.len()` rows.
 pub fn quadratic_forms(cols: &[&[f64]], scale: &[f64], p: &[f64], abs: bool, out: &mut [f64]) {
+    quadratic_forms_scaled(cols, &[scale], p, abs, &mut [out]);
+}
+
+/// [`quadratic_forms`] for several scalings of the same columns at once (the directions
+/// of a response spectrum: one set of mode shapes, one factor per mode and direction):
+/// `outs[k][q] = a_kqᵀ P a_kq`, `a_kqi = scales[k][i] · cols[i][q]`. With
+/// `a_kq = D_k c_q` the form is `c_qᵀ (D_k P D_k) c_q`, so the columns are gathered once
+/// per block and multiplied by all the scaled matrices side by side, `C · [D₁PD₁ | D₂PD₂ | …]`,
+/// one GEMM for every scaling.
+pub fn quadratic_forms_scaled(
+    cols: &[&[f64]],
+    scales: &[&[f64]],
+    p: &[f64],
+    abs: bool,
+    outs: &mut [&mut [f64]],
+) {
     let n = cols.len();
-    assert_eq!(scale.len(), n, "one scale per column");
+    let n_s = scales.len();
+    assert_eq!(outs.len(), n_s, "one output per scaling");
+    assert!(scales.iter().all(|s| s.len() == n), "one scale per column");
     assert_eq!(p.len(), n * n, "P is n × n");
-    let rows = out.len();
+    let rows = outs.first().map_or(0, |o| o.len());
+    assert!(
+        outs.iter().all(|o| o.len() == rows),
+        "outputs of equal length"
+    );
     assert!(
         cols.iter().all(|c| c.len() == rows),
         "columns of equal length"
     );
     if n == 0 {
-        out.fill(0.0);
+        outs.iter_mut().for_each(|o| o.fill(0.0));
         return;
     }
-    let pm = Mat::<f64>::from_fn(n, n, |i, j| p[i * n + j]);
-    out.par_chunks_mut(BLOCK).enumerate().for_each(|(b, out)| {
-        let start = b * BLOCK;
-        let m = out.len();
-        let mut a = Mat::<f64>::zeros(m, n);
-        let mut ap = Mat::<f64>::zeros(m, n);
-        for (i, c) in cols.iter().enumerate() {
-            let s = scale[i];
-            let col = a.col_mut(i);
-            let dst = col
-                .try_as_col_major_mut()
-                .expect("a column of a faer Mat is contiguous")
-                .as_slice_mut();
-            let src = &c[start..start + m];
-            if abs {
-                for (d, x) in dst.iter_mut().zip(src) {
-                    *d = s * x.abs();
-                }
-            } else {
-                for (d, x) in dst.iter_mut().zip(src) {
-                    *d = s * x;
-                }
-            }
-        }
-        matmul(
-            ap.as_mut(),
-            Accum::Replace,
-            a.as_ref(),
-            pm.as_ref(),
-            1.0,
-            Par::Seq,
-        );
-        out.fill(0.0);
-        // row-wise dot of A and A·P, column by column (contiguous)
-        for i in 0..n {
-            let ai = a.col(i).try_as_col_major().expect("contiguous").as_slice();
-            let pi = ap.col(i).try_as_col_major().expect("contiguous").as_slice();
-            for ((o, x), y) in out.iter_mut().zip(ai).zip(pi) {
-                *o += x * y;
-            }
-        }
+    // [D₁PD₁ | D₂PD₂ | …], n × n_s·n
+    let pm = Mat::<f64>::from_fn(n, n_s * n, |i, c| {
+        let (k, j) = (c / n, c % n);
+        scales[k][i] * p[i * n + j] * scales[k][j]
     });
+    let mut sums = vec![0.0; rows * n_s];
+    sums.par_chunks_mut(BLOCK * n_s)
+        .enumerate()
+        .for_each(|(b, sums)| {
+            let start = b * BLOCK;
+            let m = sums.len() / n_s;
+            let mut a = Mat::<f64>::zeros(m, n);
+            let mut ap = Mat::<f64>::zeros(m, n_s * n);
+            for (i, c) in cols.iter().enumerate() {
+                let dst = a
+                    .col_mut(i)
+                    .try_as_col_major_mut()
+                    .expect("a column of a faer Mat is contiguous")
+                    .as_slice_mut();
+                let src = &c[start..start + m];
+                if abs {
+                    for (d, x) in dst.iter_mut().zip(src) {
+                        *d = x.abs();
+                    }
+                } else {
+                    dst.copy_from_slice(src);
+                }
+            }
+            matmul(
+                ap.as_mut(),
+                Accum::Replace,
+                a.as_ref(),
+                pm.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+            // row-wise dot of C and C·D_kPD_k, column by column (contiguous); sums[k·m + q]
+            sums.fill(0.0);
+            for (k, out) in sums.chunks_exact_mut(m).enumerate() {
+                for i in 0..n {
+                    let ai = a.col(i).try_as_col_major().expect("contiguous").as_slice();
+                    let pi = ap
+                        .col(k * n + i)
+                        .try_as_col_major()
+                        .expect("contiguous")
+                        .as_slice();
+                    for ((o, x), y) in out.iter_mut().zip(ai).zip(pi) {
+                        *o += x * y;
+                    }
+                }
+            }
+        });
+    for (b, block) in sums.chunks(BLOCK * n_s).enumerate() {
+        let m = block.len() / n_s;
+        for (out, part) in outs.iter_mut().zip(block.chunks_exact(m)) {
+            out[b * BLOCK..b * BLOCK + m].copy_from_slice(part);
+        }
+    }
 }
 
 #[cfg(test)]
@@ -118,6 +156,50 @@ mod tests {
                     "{q}: {} vs {s}",
                     out[q]
                 );
+            }
+        }
+    }
+
+    /// Several scalings at once equal each scaling alone (to rounding: the scale moves
+    /// from the columns into the matrix), over three blocks with a partial one.
+    #[test]
+    fn scaled_equals_one_at_a_time() {
+        let n = 5;
+        let rows = 2 * BLOCK + 77;
+        let cols: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                (0..rows)
+                    .map(|q| ((q * 7 + i * 3) % 17) as f64 - 8.0)
+                    .collect()
+            })
+            .collect();
+        let refs: Vec<&[f64]> = cols.iter().map(|c| c.as_slice()).collect();
+        let p: Vec<f64> = (0..n * n)
+            .map(|k| 1.0 / (1.0 + ((k / n) as f64 - (k % n) as f64).abs()))
+            .collect();
+        let scales: Vec<Vec<f64>> = (0..3)
+            .map(|k| {
+                (0..n)
+                    .map(|i| (k as f64 - 1.0) * 0.5 + 0.1 * i as f64)
+                    .collect()
+            })
+            .collect();
+        let scale_refs: Vec<&[f64]> = scales.iter().map(|s| s.as_slice()).collect();
+        for abs in [false, true] {
+            let mut outs = vec![vec![0.0; rows]; 3];
+            let mut out_refs: Vec<&mut [f64]> = outs.iter_mut().map(|o| o.as_mut_slice()).collect();
+            quadratic_forms_scaled(&refs, &scale_refs, &p, abs, &mut out_refs);
+            for (k, out) in outs.iter().enumerate() {
+                let mut alone = vec![0.0; rows];
+                quadratic_forms(&refs, &scales[k], &p, abs, &mut alone);
+                for q in 0..rows {
+                    assert!(
+                        (out[q] - alone[q]).abs() <= 1e-12 * alone[q].abs().max(1.0),
+                        "scaling {k} row {q}: {} vs {}",
+                        out[q],
+                        alone[q]
+                    );
+                }
             }
         }
     }

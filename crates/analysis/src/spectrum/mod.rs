@@ -163,6 +163,13 @@ pub fn solve(
         out
     };
     let mass_sums = crate::support_loads::MassSums::new(d);
+    // φᵢ · p_k (the free DOFs' translational mass sums), shared by every source's
+    // equilibrium check
+    let p_dots: Vec<[f64; 3]> = modal
+        .free_shapes
+        .par_iter()
+        .map(|phi| std::array::from_fn(|k| dot(&mass_sums.p[k], phi)))
+        .collect();
     let mut equilibrium: Option<crate::support_loads::DynamicEquilibrium> = None;
     let has_groups = p.excitations.iter().any(|e| e.group.is_some());
     let needs_k = has_groups
@@ -207,8 +214,10 @@ pub fn solve(
                 let inf = influence_vector(d, sp.direction);
                 let g2: f64 = modal
                     .free_shapes
-                    .iter()
+                    .par_iter()
                     .map(|phi| dot(phi, &inf.free_load).powi(2))
+                    .collect::<Vec<f64>>()
+                    .iter()
                     .sum();
                 let frac = if inf.free_mass > 0.0 {
                     g2 / inf.free_mass
@@ -219,7 +228,7 @@ pub fn solve(
             };
             let gamma: Vec<f64> = modal
                 .free_shapes
-                .iter()
+                .par_iter()
                 .map(|phi| dot(phi, &load))
                 .collect();
             let mut sa = Vec::with_capacity(n_modes);
@@ -245,9 +254,7 @@ pub fn solve(
                 for i in 0..n_modes {
                     let w2 = modal.modes[i].omega.powi(2);
                     let factor = if w2 > 0.0 { gamma[i] * sa[i] / w2 } else { 0.0 };
-                    let phi = &modal.free_shapes[i];
-                    let inertia: [f64; 3] =
-                        std::array::from_fn(|k| -w2 * factor * dot(&mass_sums.p[k], phi));
+                    let inertia: [f64; 3] = std::array::from_fn(|k| -w2 * factor * p_dots[i][k]);
                     let reactions = sum_reactions(&shape_responses[i]).map(|x| factors[i] * x);
                     eq.add_real(reactions, inertia, [0.0; 3], [0.0; 3]);
                 }
@@ -272,12 +279,8 @@ pub fn solve(
                         let rigid: f64 = (0..3)
                             .map(|c| mass_sums.rigid[k][c] * sp.direction[c])
                             .sum();
-                        let modal_part: f64 = modal
-                            .free_shapes
-                            .iter()
-                            .zip(&gamma)
-                            .map(|(phi, g)| g * dot(&mass_sums.p[k], phi))
-                            .sum();
+                        let modal_part: f64 =
+                            p_dots.iter().zip(&gamma).map(|(pd, g)| g * pd[k]).sum();
                         -zpa * (rigid - modal_part)
                     });
                     equilibrium.get_or_insert_with(Default::default).add_real(
@@ -307,25 +310,31 @@ pub fn solve(
             directions.push(src.direction);
         }
     }
+    let corr = ModalCorrelation::new(p.modal_combination, &freq, &zeta);
+    let cols: Vec<&[f64]> = shape_responses.iter().map(|v| v.as_slice()).collect();
+    let periodic = periodic_parts(&corr, &sources, &cols, n_q);
     let mut per_direction: Vec<Vec<f64>> = Vec::new();
     for dir in &directions {
-        let members: Vec<&Source> = sources
+        let members: Vec<(&Source, &[f64])> = sources
             .iter()
-            .filter(|s| same_direction(s.direction, *dir))
+            .zip(&periodic)
+            .filter(|(s, _)| same_direction(s.direction, *dir))
+            .map(|(s, per)| (s, per.as_slice()))
             .collect();
-        let combined = if members.len() > 1 || members.iter().any(|m| m.grouped) {
-            combine_groups(p, &members, &shape_responses, &freq, &zeta)
+        let combined = if members.len() > 1 || members.iter().any(|(m, _)| m.grouped) {
+            combine_groups(p, &corr, &members, &cols, freq.len())
         } else {
-            combine_source(p, members[0], &shape_responses, &freq, &zeta)
+            combine_source(members[0].0, members[0].1, &cols)
         };
         per_direction.push(combined);
     }
-    let total: Vec<f64> = (0..n_q)
-        .map(|q| {
-            let r: Vec<f64> = per_direction.iter().map(|v| v[q]).collect();
-            combine_directions(p.directional_combination, &r)
-        })
-        .collect();
+    let mut total = Vec::with_capacity(n_q);
+    let mut r = Vec::with_capacity(per_direction.len());
+    for q in 0..n_q {
+        r.clear();
+        r.extend(per_direction.iter().map(|v| v[q]));
+        total.push(combine_directions(p.directional_combination, &r));
+    }
     let result = RsResult {
         response: ResponseSet::unflatten(s, d, &total),
         modes_used: n_modes,
@@ -340,25 +349,45 @@ fn same_direction(a: [f64; 3], b: [f64; 3]) -> bool {
     (0..3).all(|k| (a[k] - b[k]).abs() < 1e-12)
 }
 
-/// One source: periodic parts by the modal rule, rigid parts and missing mass algebraic.
-/// The modal rule over every response quantity is one dense product per block of
-/// quantities (`ModalCorrelation::quadratic`, `pipedyn_linalg::quadratic_forms`); the
-/// rigid parts accumulate mode by mode.
-fn combine_source(
-    p: &RsParams,
-    src: &Source,
-    shapes: &[Vec<f64>],
-    freq: &[f64],
-    zeta: &[f64],
-) -> Vec<f64> {
-    let n_q = shapes.first().map_or(0, |q| q.len());
-    let corr = ModalCorrelation::new(p.modal_combination, freq, zeta);
-    // periodic part of mode i: √(1 − αᵢ²) · factorᵢ · shapeᵢ
-    let scale: Vec<f64> = (0..src.factor.len())
-        .map(|i| (1.0 - src.alpha[i] * src.alpha[i]).max(0.0).sqrt() * src.factor[i])
+/// The periodic part of every source, `√(1 − αᵢ²) · factorᵢ · shapeᵢ` combined by the modal
+/// rule: for a quadratic rule all sources in one product
+/// (`pipedyn_linalg::quadratic_forms_scaled`: the same shapes and correlation, one factor
+/// per mode and source), for ABS the sum of magnitudes.
+fn periodic_parts(
+    corr: &ModalCorrelation,
+    sources: &[Source],
+    cols: &[&[f64]],
+    n_q: usize,
+) -> Vec<Vec<f64>> {
+    let scales: Vec<Vec<f64>> = sources
+        .iter()
+        .map(|src| {
+            (0..src.factor.len())
+                .map(|i| (1.0 - src.alpha[i] * src.alpha[i]).max(0.0).sqrt() * src.factor[i])
+                .collect()
+        })
         .collect();
-    let cols: Vec<&[f64]> = shapes.iter().map(|v| v.as_slice()).collect();
-    let periodic = modal_rule(&corr, &cols, &scale, false, n_q);
+    match corr.quadratic() {
+        Some((pm, abs)) => {
+            let mut outs = vec![vec![0.0; n_q]; sources.len()];
+            let scale_refs: Vec<&[f64]> = scales.iter().map(|v| v.as_slice()).collect();
+            let mut out_refs: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
+            pipedyn_linalg::quadratic_forms_scaled(cols, &scale_refs, &pm, abs, &mut out_refs);
+            outs.iter_mut()
+                .for_each(|o| o.iter_mut().for_each(|x| *x = x.max(0.0).sqrt()));
+            outs
+        }
+        None => scales
+            .iter()
+            .map(|scale| modal_rule(corr, cols, scale, false, n_q))
+            .collect(),
+    }
+}
+
+/// One source: its periodic part (by the modal rule, [`periodic_parts`]) with the rigid
+/// parts and the missing mass added algebraically, the two by SRSS (RG 1.92 Rev. 3 C.1.5).
+fn combine_source(src: &Source, periodic: &[f64], cols: &[&[f64]]) -> Vec<f64> {
+    let n_q = periodic.len();
     let mut rigid = vec![0.0; n_q];
     for ((c, a), f) in cols.iter().zip(&src.alpha).zip(&src.factor) {
         if *a != 0.0 {
@@ -382,17 +411,17 @@ fn combine_source(
 /// Several sources along one direction (support groups).
 fn combine_groups(
     p: &RsParams,
-    members: &[&Source],
-    shapes: &[Vec<f64>],
-    freq: &[f64],
-    zeta: &[f64],
+    corr: &ModalCorrelation,
+    members: &[(&Source, &[f64])],
+    cols: &[&[f64]],
+    n_modes: usize,
 ) -> Vec<f64> {
-    let n_q = shapes.first().map_or(0, |q| q.len());
+    let n_q = cols.first().map_or(0, |q| q.len());
     match p.group_combination {
         GroupCombination::Srss => {
             let each: Vec<Vec<f64>> = members
                 .iter()
-                .map(|m| combine_source(p, m, shapes, freq, zeta))
+                .map(|(m, per)| combine_source(m, per, cols))
                 .collect();
             (0..n_q)
                 .map(|q| each.iter().map(|v| v[q] * v[q]).sum::<f64>().sqrt())
@@ -401,12 +430,10 @@ fn combine_groups(
         // mode by mode Σ_groups |factor · shape| = |shape| · Σ_groups |factor|, then the
         // modal rule on those magnitudes
         GroupCombination::Abs => {
-            let scale: Vec<f64> = (0..freq.len())
-                .map(|i| members.iter().map(|m| m.factor[i].abs()).sum())
+            let scale: Vec<f64> = (0..n_modes)
+                .map(|i| members.iter().map(|(m, _)| m.factor[i].abs()).sum())
                 .collect();
-            let corr = ModalCorrelation::new(p.modal_combination, freq, zeta);
-            let cols: Vec<&[f64]> = shapes.iter().map(|v| v.as_slice()).collect();
-            modal_rule(&corr, &cols, &scale, true, n_q)
+            modal_rule(corr, cols, &scale, true, n_q)
         }
     }
 }
