@@ -1,5 +1,6 @@
 //! CSV tables at full precision, SI units (m, rad, N, N·m, Hz).
 
+use crate::num::{push_exp, push_int};
 use pipedyn_analysis::modal::ModalResult;
 use pipedyn_analysis::statics::StaticCaseResult;
 use pipedyn_fem::Structure;
@@ -7,43 +8,44 @@ use std::fmt::Write;
 
 /// (displacements.csv, reactions.csv, element_forces.csv) of one load case.
 pub fn static_csv(s: &Structure, r: &StaticCaseResult) -> (String, String, String) {
-    let mut d = String::from("node,UX_m,UY_m,UZ_m,RX_rad,RY_rad,RZ_rad\n");
+    let mut d = Vec::with_capacity(90 * r.displacements.len() + 64);
+    d.extend_from_slice(b"node,UX_m,UY_m,UZ_m,RX_rad,RY_rad,RZ_rad\n");
     for (n, v) in r.displacements.iter().enumerate() {
-        let _ = writeln!(
-            d,
-            "{},{:e},{:e},{:e},{:e},{:e},{:e}",
-            s.nodes[n].label, v[0], v[1], v[2], v[3], v[4], v[5]
-        );
+        push_int(&mut d, s.nodes[n].label);
+        numbers(&mut d, v);
     }
-    let mut rc = String::from("node,FX_N,FY_N,FZ_N,MX_Nm,MY_Nm,MZ_Nm\n");
+    let mut rc = Vec::with_capacity(90 * r.reactions.len() + 64);
+    rc.extend_from_slice(b"node,FX_N,FY_N,FZ_N,MX_Nm,MY_Nm,MZ_Nm\n");
     for (n, v) in &r.reactions {
-        let _ = writeln!(
-            rc,
-            "{},{:e},{:e},{:e},{:e},{:e},{:e}",
-            s.nodes[n.0].label, v[0], v[1], v[2], v[3], v[4], v[5]
-        );
+        push_int(&mut rc, s.nodes[n.0].label);
+        numbers(&mut rc, v);
     }
-    let mut ef = String::from("element,end,node,N_N,Vy_N,Vz_N,T_Nm,My_Nm,Mz_Nm\n");
+    let mut ef = Vec::with_capacity(200 * r.element_forces.len() + 64);
+    ef.extend_from_slice(b"element,end,node,N_N,Vy_N,Vz_N,T_Nm,My_Nm,Mz_Nm\n");
     for (e, f) in r.element_forces.iter().enumerate() {
         let el = &s.elements[e];
         for end in 0..2 {
-            let v = &f[6 * end..6 * end + 6];
-            let _ = writeln!(
-                ef,
-                "{},{},{},{:e},{:e},{:e},{:e},{:e},{:e}",
-                el.label,
-                ["i", "j"][end],
-                s.nodes[el.nodes()[end].0].label,
-                v[0],
-                v[1],
-                v[2],
-                v[3],
-                v[4],
-                v[5]
-            );
+            push_int(&mut ef, el.label);
+            ef.extend_from_slice([b",i,", b",j,"][end]);
+            push_int(&mut ef, s.nodes[el.nodes()[end].0].label);
+            numbers(&mut ef, &f[6 * end..6 * end + 6]);
         }
     }
-    (d, rc, ef)
+    (text(d), text(rc), text(ef))
+}
+
+/// `,x` for every number (as `{:e}`), then the end of the line.
+fn numbers(out: &mut Vec<u8>, v: &[f64]) {
+    for &x in v {
+        out.push(b',');
+        push_exp(out, x);
+    }
+    out.push(b'\n');
+}
+
+/// The text of a table built from ASCII pieces.
+fn text(b: Vec<u8>) -> String {
+    String::from_utf8(b).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
 }
 
 /// modes.csv: frequency, period, participation and effective mass per direction.
@@ -88,6 +90,9 @@ pub fn write_mode_shapes_csv(
     r: &ModalResult,
 ) -> std::io::Result<()> {
     w.write_all(b"mode,node,UX,UY,UZ,RX,RY,RZ\n")?;
+    // lines gathered in a chunk of about a megabyte, written at once
+    const CHUNK: usize = 1 << 20;
+    let mut buf = Vec::with_capacity(CHUNK + 256);
     for (i, shape) in r.shapes.iter().enumerate() {
         for (n, v) in shape.iter().enumerate() {
             // no NaN or ±∞ leaves the program (crate::finite)
@@ -98,40 +103,42 @@ pub fn write_mode_shapes_csv(
                     s.nodes[n].label
                 )));
             }
-            writeln!(
-                w,
-                "{},{},{:e},{:e},{:e},{:e},{:e},{:e}",
-                i + 1,
-                s.nodes[n].label,
-                v[0],
-                v[1],
-                v[2],
-                v[3],
-                v[4],
-                v[5]
-            )?;
+            push_int(&mut buf, i + 1);
+            buf.push(b',');
+            push_int(&mut buf, s.nodes[n].label);
+            numbers(&mut buf, v);
+            if buf.len() >= CHUNK {
+                w.write_all(&buf)?;
+                buf.clear();
+            }
         }
     }
-    Ok(())
+    w.write_all(&buf)
 }
 
 /// `nodes.csv`: every node of the model with its position (m, global axes) and how it came
 /// about (`user`, `bend near`/`bend mid` of a corner, `mass point` on a straight pipe).
 pub fn nodes_csv(s: &Structure, piping: &pipedyn_model::PipingData) -> String {
     use pipedyn_model::NodeOrigin;
-    let mut out = String::from("node,X_m,Y_m,Z_m,origin\n");
+    use std::io::Write;
+    let mut out = Vec::with_capacity(64 * s.nodes.len() + 32);
+    out.extend_from_slice(b"node,X_m,Y_m,Z_m,origin\n");
     for (i, n) in s.nodes.iter().enumerate() {
-        let origin = match piping.nodes.get(i).map(|p| p.origin) {
-            Some(NodeOrigin::BendNear { corner }) => format!("bend near tangent of {corner}"),
-            Some(NodeOrigin::BendMid { corner }) => format!("bend mid point of {corner}"),
-            Some(NodeOrigin::MassPoint { from, to }) => format!("mass point on {from}-{to}"),
-            Some(NodeOrigin::User) | None => "user".to_string(),
+        push_int(&mut out, n.label);
+        for &x in &n.pos {
+            out.push(b',');
+            push_exp(&mut out, x);
+        }
+        out.push(b',');
+        // writing into a Vec cannot fail
+        let _ = match piping.nodes.get(i).map(|p| p.origin) {
+            Some(NodeOrigin::BendNear { corner }) => {
+                writeln!(out, "bend near tangent of {corner}")
+            }
+            Some(NodeOrigin::BendMid { corner }) => writeln!(out, "bend mid point of {corner}"),
+            Some(NodeOrigin::MassPoint { from, to }) => writeln!(out, "mass point on {from}-{to}"),
+            Some(NodeOrigin::User) | None => writeln!(out, "user"),
         };
-        let _ = writeln!(
-            out,
-            "{},{:e},{:e},{:e},{origin}",
-            n.label, n.pos[0], n.pos[1], n.pos[2]
-        );
     }
-    out
+    text(out)
 }

@@ -2,6 +2,7 @@
 //! `report.html`, `results.json`, `model.svg`, `nodes.csv`, and per analysis its CSV tables and drawings,
 //! named `<analysis>_<table>.<ext>` with the analysis name made a file name ([`slug`]).
 
+use crate::jobs::Job;
 use crate::outcome::report_text;
 use crate::results_json::write_results_json;
 use pipedyn_engine::{AnalysisResult, CodeOutcome, Outcome};
@@ -59,9 +60,11 @@ pub struct Written {
 }
 
 /// Write every result file of `outcome` into `dir` (created if missing). `source` is the
-/// model file as given (echoed in results.json). `results.json`, the largest file by far (a
-/// 100,000-node model's 50 mode shapes are 30 million numbers), is written on a second
-/// thread while the tables and drawings are written on this one.
+/// model file as given (echoed in results.json). Each file is one job ([`crate::jobs`]),
+/// run on the machine's cores, the longest first (results.json, the mode-shape CSVs and
+/// report.html: a 100,000-node model's 50 mode shapes are 30 million numbers in each); the
+/// files and the error reported (the first in the list's order) do not depend on the
+/// threads.
 pub fn write_all(
     dir: &Path,
     model: &Model,
@@ -69,130 +72,273 @@ pub fn write_all(
     outcome: &Outcome,
 ) -> std::io::Result<Written> {
     std::fs::create_dir_all(dir)?;
-    let json = dir.join("results.json");
-    std::thread::scope(|scope| {
-        let writer = scope.spawn(|| -> std::io::Result<()> {
-            let mut f = BufWriter::new(std::fs::File::create(&json)?);
-            write_results_json(&mut f, model, source, outcome).map_err(std::io::Error::other)?;
-            f.flush()
-        });
-        let tables = write_tables(dir, model, source, outcome);
-        let json_written = writer
-            .join()
-            .unwrap_or_else(|_| Err(std::io::Error::other("the results.json writer panicked")));
-        let mut w = tables?;
-        json_written?;
-        w.files.push(json.clone());
-        Ok(w)
-    })
+    let user = crate::finite::user_words(model, source);
+    let mut jobs = file_jobs(dir, model, source, outcome, &user);
+    // the longest first; ties in the list's order
+    jobs.sort_by_key(|j| j.0);
+    let (pos, jobs): (Vec<usize>, Vec<Job<'_, std::io::Result<Out>>>) =
+        jobs.into_iter().map(|j| (j.1, j.2)).unzip();
+    let results = crate::jobs::run(jobs, crate::jobs::threads(), || {
+        Err(std::io::Error::other("a result-file writer panicked"))
+    });
+    let mut results: Vec<(usize, std::io::Result<Out>)> = pos.into_iter().zip(results).collect();
+    results.sort_by_key(|r| r.0);
+    let mut w = Written::default();
+    for (_, r) in results {
+        let out = r?;
+        w.files.extend(out.files);
+        if let Some(report) = out.report {
+            w.report = report;
+        }
+    }
+    Ok(w)
 }
 
-/// Every file but results.json.
-fn write_tables(
-    dir: &Path,
-    model: &Model,
-    source: &str,
-    outcome: &Outcome,
-) -> std::io::Result<Written> {
-    let mut w = Written::default();
-    let user = crate::finite::user_words(model, source);
-    let mut put = |name: String, text: &str| -> std::io::Result<()> {
-        // no NaN or ±∞ leaves the program (crate::finite)
-        if name.ends_with(".html") {
-            crate::finite::check_html(&name, text, &user)
-        } else {
-            crate::finite::check_text_masked(&name, text, &user)
-        }
-        .map_err(std::io::Error::other)?;
-        let p = dir.join(name);
-        std::fs::write(&p, text)?;
-        w.files.push(p);
-        Ok(())
+/// What one job wrote.
+#[derive(Default)]
+struct Out {
+    files: Vec<PathBuf>,
+    report: Option<String>,
+}
+
+/// (rank: 0 longest, position in the list of files, job).
+type Ranked<'a> = (u8, usize, Job<'a, std::io::Result<Out>>);
+
+/// Write a text file after the last check that no NaN or ±∞ leaves the program
+/// ([`crate::finite`]).
+fn put(dir: &Path, user: &[String], name: String, text: &str) -> std::io::Result<PathBuf> {
+    if name.ends_with(".html") {
+        crate::finite::check_html(&name, text, user)
+    } else {
+        crate::finite::check_text_masked(&name, text, user)
+    }
+    .map_err(std::io::Error::other)?;
+    let p = dir.join(name);
+    std::fs::write(&p, text)?;
+    Ok(p)
+}
+
+/// Every file as a job, in the order of [`Written::files`]: the drawings and tables, the
+/// text report, report.html, the mode-shape CSVs, results.json.
+fn file_jobs<'a>(
+    dir: &'a Path,
+    model: &'a Model,
+    source: &'a str,
+    outcome: &'a Outcome,
+    user: &'a [String],
+) -> Vec<Ranked<'a>> {
+    let mut jobs: Vec<Ranked<'a>> = Vec::new();
+    let mut add = |rank: u8, job: Job<'a, std::io::Result<Out>>| {
+        let k = jobs.len();
+        jobs.push((rank, k, job));
+    };
+    // files of text built whole, then checked and written
+    let text = |name: String, f: Box<dyn FnOnce() -> std::io::Result<String> + Send + 'a>| {
+        Box::new(move || {
+            Ok(Out {
+                files: vec![put(dir, user, name, &f()?)?],
+                report: None,
+            })
+        }) as Job<'a, std::io::Result<Out>>
     };
     let s = &model.structure;
-    put(
-        "model.svg".into(),
-        &crate::model_svg(s, &model.piping, &model.title, model.units),
-    )?;
-    put("nodes.csv".into(), &crate::nodes_csv(s, &model.piping))?;
-    let mut streamed = Vec::new();
+    add(
+        3,
+        text(
+            "model.svg".into(),
+            Box::new(|| {
+                Ok(crate::model_svg(
+                    s,
+                    &model.piping,
+                    &model.title,
+                    model.units,
+                ))
+            }),
+        ),
+    );
+    add(
+        3,
+        text(
+            "nodes.csv".into(),
+            Box::new(|| Ok(crate::nodes_csv(s, &model.piping))),
+        ),
+    );
+    let mut streamed: Vec<Job<'a, std::io::Result<Out>>> = Vec::new();
     for (a, stem) in outcome.analyses.iter().zip(stems(outcome)) {
         let Ok(r) = &a.result else { continue };
         match r {
-            AnalysisResult::Static(r) => {
-                let (d, rc, ef) = crate::static_csv(s, r);
-                put(format!("{stem}_displacements.csv"), &d)?;
-                put(format!("{stem}_reactions.csv"), &rc)?;
-                put(format!("{stem}_element_forces.csv"), &ef)?;
-            }
-            AnalysisResult::Modal(r) => {
-                put(format!("{stem}_modes.csv"), &crate::modal_csv(r))?;
-                let p = dir.join(format!("{stem}_mode_shapes.csv"));
-                let mut f = BufWriter::new(std::fs::File::create(&p)?);
-                crate::write_mode_shapes_csv(&mut f, s, r)?;
-                f.flush()?;
-                streamed.push(p);
-                let title = format!("{} ({})", model.title, a.name);
-                for k in 0..r.modes.len().min(10) {
-                    if let Some(svg) = crate::mode_svg(s, &model.piping, &title, r, k) {
-                        put(format!("{stem}_mode_{}.svg", k + 1), &svg)?;
+            AnalysisResult::Static(r) => add(
+                3,
+                Box::new(move || {
+                    let (d, rc, ef) = crate::static_csv(s, r);
+                    let mut files = Vec::new();
+                    for (t, text) in [
+                        ("displacements", d),
+                        ("reactions", rc),
+                        ("element_forces", ef),
+                    ] {
+                        files.push(put(dir, user, format!("{stem}_{t}.csv"), &text)?);
                     }
+                    Ok(Out {
+                        files,
+                        report: None,
+                    })
+                }),
+            ),
+            AnalysisResult::Modal(r) => {
+                let name = format!("{stem}_modes.csv");
+                add(3, text(name, Box::new(|| Ok(crate::modal_csv(r)))));
+                let p = dir.join(format!("{stem}_mode_shapes.csv"));
+                streamed.push(Box::new(move || {
+                    let mut f = BufWriter::new(std::fs::File::create(&p)?);
+                    crate::write_mode_shapes_csv(&mut f, s, r)?;
+                    f.flush()?;
+                    Ok(Out {
+                        files: vec![p],
+                        report: None,
+                    })
+                }));
+                let name = a.name.as_str();
+                for k in 0..r.modes.len().min(10) {
+                    let stem = stem.clone();
+                    add(
+                        3,
+                        Box::new(move || {
+                            let title = format!("{} ({name})", model.title);
+                            let files = match crate::mode_svg(s, &model.piping, &title, r, k) {
+                                Some(svg) => {
+                                    vec![put(
+                                        dir,
+                                        user,
+                                        format!("{stem}_mode_{}.svg", k + 1),
+                                        &svg,
+                                    )?]
+                                }
+                                None => Vec::new(),
+                            };
+                            Ok(Out {
+                                files,
+                                report: None,
+                            })
+                        }),
+                    );
                 }
             }
             AnalysisResult::Harmonic(h) => {
-                put(
-                    format!("{stem}_response.csv"),
-                    &crate::harmonic_csv(&h.result),
-                )?;
+                let name = format!("{stem}_response.csv");
+                add(
+                    3,
+                    text(name, Box::new(|| Ok(crate::harmonic_csv(&h.result)))),
+                );
                 if !h.result.supports.is_empty() {
-                    put(
-                        format!("{stem}_support_loads.csv"),
-                        &crate::harmonic_supports_csv(&h.result),
-                    )?;
+                    let name = format!("{stem}_support_loads.csv");
+                    add(
+                        3,
+                        text(
+                            name,
+                            Box::new(|| Ok(crate::harmonic_supports_csv(&h.result))),
+                        ),
+                    );
                 }
                 if h.result.frequencies_hz.len() > 1 {
-                    let svg = crate::harmonic_svg(
-                        &h.result,
-                        &h.natural_hz(),
-                        &format!("{}: frequency response", a.name),
-                        model.units,
-                    )
-                    .map_err(|e| std::io::Error::other(format!("plot: {e}")))?;
-                    put(format!("{stem}_response.svg"), &svg)?;
+                    let title = format!("{}: frequency response", a.name);
+                    let name = format!("{stem}_response.svg");
+                    add(
+                        3,
+                        text(
+                            name,
+                            Box::new(move || {
+                                crate::harmonic_svg(&h.result, &h.natural_hz(), &title, model.units)
+                                    .map_err(|e| std::io::Error::other(format!("plot: {e}")))
+                            }),
+                        ),
+                    );
                 }
             }
             AnalysisResult::TimeHistory(t) => {
                 if !t.result.histories.is_empty() {
-                    put(
-                        format!("{stem}_histories.csv"),
-                        &crate::time_history_csv(&t.result),
-                    )?;
+                    let name = format!("{stem}_histories.csv");
+                    add(
+                        3,
+                        text(name, Box::new(|| Ok(crate::time_history_csv(&t.result)))),
+                    );
                 }
             }
-            AnalysisResult::ResponseSpectrum(r) => {
-                let (dc, ec, rc) = crate::spectrum_csv(s, &r.result);
-                put(format!("{stem}_displacements.csv"), &dc)?;
-                put(format!("{stem}_element_forces.csv"), &ec)?;
-                put(format!("{stem}_reactions.csv"), &rc)?;
-            }
+            AnalysisResult::ResponseSpectrum(r) => add(
+                3,
+                Box::new(move || {
+                    let (dc, ec, rc) = crate::spectrum_csv(s, &r.result);
+                    let mut files = Vec::new();
+                    for (t, text) in [
+                        ("displacements", dc),
+                        ("element_forces", ec),
+                        ("reactions", rc),
+                    ] {
+                        files.push(put(dir, user, format!("{stem}_{t}.csv"), &text)?);
+                    }
+                    Ok(Out {
+                        files,
+                        report: None,
+                    })
+                }),
+            ),
         }
     }
     if let Some(CodeOutcome::Checked { check, .. }) = &outcome.code_check {
-        put("code_check.csv".into(), &crate::code_csv(check))?;
+        add(
+            3,
+            text(
+                "code_check.csv".into(),
+                Box::new(|| Ok(crate::code_csv(check))),
+            ),
+        );
     }
     if let Some(Some(Ok(st))) = outcome.om3.as_ref().map(|o| &o.stress) {
-        put("om3_stress.csv".into(), &crate::om3::om3_stress_csv(st))?;
+        add(
+            3,
+            text(
+                "om3_stress.csv".into(),
+                Box::new(|| Ok(crate::om3::om3_stress_csv(st))),
+            ),
+        );
     }
-    let report = report_text(model, outcome);
-    put("report.txt".into(), &report)?;
-    let date = crate::html::report_date();
-    put(
-        "report.html".into(),
-        &crate::html::report_html(model, source, outcome, &date),
-    )?;
-    w.files.extend(streamed);
-    w.report = report;
-    Ok(w)
+    add(
+        3,
+        Box::new(|| {
+            let report = report_text(model, outcome);
+            Ok(Out {
+                files: vec![put(dir, user, "report.txt".into(), &report)?],
+                report: Some(report),
+            })
+        }),
+    );
+    add(
+        2,
+        text(
+            "report.html".into(),
+            Box::new(|| {
+                let date = crate::html::report_date();
+                Ok(crate::html::report_html(model, source, outcome, &date))
+            }),
+        ),
+    );
+    for job in streamed {
+        add(1, job);
+    }
+    add(
+        0,
+        Box::new(|| {
+            let p = dir.join("results.json");
+            let mut f = BufWriter::with_capacity(1 << 20, std::fs::File::create(&p)?);
+            write_results_json(&mut f, model, source, outcome).map_err(std::io::Error::other)?;
+            f.flush()?;
+            Ok(Out {
+                files: vec![p],
+                report: None,
+            })
+        }),
+    );
+    jobs
 }
 
 #[cfg(test)]

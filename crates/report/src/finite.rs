@@ -206,10 +206,20 @@ impl<C> Compound<C> {
     fn new(inner: C) -> Self {
         Compound { inner, n: 0 }
     }
-    /// The index of the next element, for the path.
-    fn next(&mut self) -> String {
+    /// The index of the next element, for the path (formatted only when an error needs
+    /// it: a 100,000-node model's mode shapes are 35 million elements).
+    fn next(&mut self) -> Index {
         self.n += 1;
-        format!("[{}]", self.n - 1)
+        Index(self.n - 1)
+    }
+}
+
+/// An element's index in a path, shown as `[i]`.
+struct Index(usize);
+
+impl Display for Index {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "[{}]", self.0)
     }
 }
 
@@ -276,7 +286,7 @@ impl<C: ser::SerializeMap> ser::SerializeMap for Compound<C> {
         let key = serde_json::to_value(k)
             .ok()
             .and_then(|k| k.as_str().map(str::to_string))
-            .unwrap_or_else(|| self.next());
+            .unwrap_or_else(|| self.next().to_string());
         self.inner
             .serialize_entry(&Checked(k), &Checked(v))
             .map_err(|e| at(e, key))

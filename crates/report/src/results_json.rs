@@ -56,6 +56,22 @@ pub fn results_value(model: &Model, source: &str, outcome: &Outcome) -> serde_js
     .unwrap_or_else(|e| serde_json::json!({ "error": e.to_string() }))
 }
 
+/// [`results_value`] with its large tables packed for the HTML page as it is built
+/// (`html::packer`); an error is a non-finite number or a shape the packer leaves to
+/// [`results_value`].
+pub(crate) fn packed_results_value(
+    model: &Model,
+    source: &str,
+    outcome: &Outcome,
+) -> serde_json::Result<serde_json::Value> {
+    Doc {
+        model,
+        source,
+        outcome,
+    }
+    .serialize(crate::finite::Finite(crate::html::packer::Packer))
+}
+
 struct Doc<'a> {
     model: &'a Model,
     source: &'a str,

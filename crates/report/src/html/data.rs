@@ -12,7 +12,7 @@ use pipedyn_units::{format_quantity, Kind};
 use serde_json::{json, Map, Value};
 
 /// Tables with more rows than this are packed (smaller ones stay plain JSON).
-const PACK_ROWS: usize = 32;
+pub(super) const PACK_ROWS: usize = 32;
 
 /// The page's data document; `results`: the results document to embed (default: the
 /// one of `outcome`, [`crate::results_json::results_value`]).
@@ -24,8 +24,11 @@ pub fn page_data(
     results: Option<Value>,
 ) -> Value {
     let s = &model.structure;
-    let mut results =
-        results.unwrap_or_else(|| crate::results_json::results_value(model, source, outcome));
+    // packed while built ([`super::packer`]); pack_tree below packs what is left
+    let mut results = results.unwrap_or_else(|| {
+        crate::results_json::packed_results_value(model, source, outcome)
+            .unwrap_or_else(|_| crate::results_json::results_value(model, source, outcome))
+    });
     if let Some(code) = results.get_mut("code_check").and_then(Value::as_object_mut) {
         code.remove("points"); // in columns below
     }
@@ -151,7 +154,7 @@ fn units(model: &Model) -> Value {
 }
 
 /// Pack every large table of numbers in the tree; mode shapes keep their translations.
-fn pack_tree(v: &mut Value, key: &str) {
+pub(super) fn pack_tree(v: &mut Value, key: &str) {
     if key == "shapes" {
         if let Some(modes) = v.as_array_mut() {
             for m in modes {

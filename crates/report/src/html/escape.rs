@@ -26,17 +26,37 @@ pub fn html(s: &str) -> String {
 /// In JSON these characters can only occur inside strings, where the escapes mean the
 /// same characters, so `JSON.parse` returns the same value (RFC 8259 §7).
 pub fn script_json(json: &str) -> String {
+    let b = json.as_bytes();
     let mut out = String::with_capacity(json.len() + 64);
-    for c in json.chars() {
-        match c {
-            '<' => out.push_str("\\u003c"),
-            '>' => out.push_str("\\u003e"),
-            '&' => out.push_str("\\u0026"),
-            '\u{2028}' => out.push_str("\\u2028"),
-            '\u{2029}' => out.push_str("\\u2029"),
-            c => out.push(c),
+    // runs without a character to escape copied whole (a page's data is 100 MB of them);
+    // U+2028 and U+2029 are E2 80 A8 and E2 80 A9 in UTF-8
+    let mut run = 0;
+    let mut i = 0;
+    while i < b.len() {
+        let esc = match b[i] {
+            b'<' => Some((1, "\\u003c")),
+            b'>' => Some((1, "\\u003e")),
+            b'&' => Some((1, "\\u0026")),
+            0xE2 if b.get(i + 1) == Some(&0x80) && b.get(i + 2) == Some(&0xA8) => {
+                Some((3, "\\u2028"))
+            }
+            0xE2 if b.get(i + 1) == Some(&0x80) && b.get(i + 2) == Some(&0xA9) => {
+                Some((3, "\\u2029"))
+            }
+            _ => None,
+        };
+        match esc {
+            Some((len, with)) => {
+                // run..i ends before an ASCII byte or a character's first byte
+                out.push_str(&json[run..i]);
+                out.push_str(with);
+                i += len;
+                run = i;
+            }
+            None => i += 1,
         }
     }
+    out.push_str(&json[run..]);
     out
 }
 

@@ -9,6 +9,7 @@ mod data;
 mod describe;
 pub mod escape;
 mod pack;
+pub(crate) mod packer;
 mod sections;
 mod when;
 

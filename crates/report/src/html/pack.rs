@@ -10,23 +10,23 @@ const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwx
 
 /// Standard base64 with `=` padding (RFC 4648 §4).
 pub fn base64(bytes: &[u8]) -> String {
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let b = [
-            chunk[0],
-            chunk.get(1).copied().unwrap_or(0),
-            chunk.get(2).copied().unwrap_or(0),
-        ];
-        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        for k in 0..4 {
-            if k <= chunk.len() {
-                out.push(ALPHABET[((n >> (18 - 6 * k)) & 63) as usize] as char);
-            } else {
-                out.push('=');
-            }
-        }
+    let mut out = Vec::with_capacity(bytes.len().div_ceil(3) * 4);
+    let sym = |n: u32, k: u32| ALPHABET[((n >> (18 - 6 * k)) & 63) as usize];
+    let mut chunks = bytes.chunks_exact(3);
+    for c in &mut chunks {
+        let n = (u32::from(c[0]) << 16) | (u32::from(c[1]) << 8) | u32::from(c[2]);
+        out.extend_from_slice(&[sym(n, 0), sym(n, 1), sym(n, 2), sym(n, 3)]);
     }
-    out
+    let rest = chunks.remainder();
+    if !rest.is_empty() {
+        let b1 = rest.get(1).copied().unwrap_or(0);
+        let n = (u32::from(rest[0]) << 16) | (u32::from(b1) << 8);
+        out.extend_from_slice(&[sym(n, 0), sym(n, 1)]);
+        out.push(if rest.len() == 2 { sym(n, 2) } else { b'=' });
+        out.push(b'=');
+    }
+    // the alphabet is ASCII
+    String::from_utf8(out).unwrap_or_default()
 }
 
 /// Rows of numbers, each cut to its first `width` columns, as
@@ -42,7 +42,12 @@ pub fn rows<R: AsRef<[f64]>>(rows: &[R], width: usize) -> Value {
             bytes.extend_from_slice(&v.to_le_bytes());
         }
     }
-    json!({ "f32": base64(&bytes), "rows": rows.len(), "w": width })
+    packed(&bytes, rows.len(), width)
+}
+
+/// The packed form of `rows` rows of `w` little-endian `f32` each.
+pub fn packed(bytes: &[u8], rows: usize, w: usize) -> Value {
+    json!({ "f32": base64(bytes), "rows": rows, "w": w })
 }
 
 /// A JSON array of equal-length arrays of numbers, packed with [`rows`] (up to `width`
