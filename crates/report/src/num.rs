@@ -130,6 +130,50 @@ fn parse_exp(s: &[u8]) -> i32 {
     }
 }
 
+/// Append `x` as `format!("{x:.1}")` would (the drawings' coordinates: a mode-shape SVG of a
+/// 100,000-node model has two million). `{:.1}` is the exact binary value rounded to one
+/// decimal, a tie to the even digit (`core::num::flt2dec::strategy::dragon::format_exact`);
+/// for `|x| < 2^52` that is integer arithmetic: `x = m·2^e`, `10x = 10m·2^e`, rounded
+/// by its remainder against half of `2^-e`. Larger or non-finite values go to `core::fmt`.
+pub fn push_fixed1(out: &mut String, x: f64) {
+    use std::fmt::Write;
+    if !x.is_finite() || x.abs() >= 4.5e15 {
+        let _ = write!(out, "{x:.1}");
+        return;
+    }
+    let bits = x.to_bits();
+    let raw_exp = ((bits >> 52) & 0x7ff) as i32;
+    let frac = bits & ((1u64 << 52) - 1);
+    let (m, e) = if raw_exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1u64 << 52), raw_exp - 1075)
+    };
+    let ten_m = u128::from(m) * 10;
+    let tenths: u128 = if e >= 0 {
+        ten_m << e // |x| < 2^52: e ≤ 0 in fact
+    } else if -e >= 120 {
+        0 // 10m < 2^57: far below half a tenth
+    } else {
+        let sh = -e as u32;
+        let q = ten_m >> sh;
+        let r = ten_m & ((1u128 << sh) - 1);
+        let half = 1u128 << (sh - 1);
+        if r > half || (r == half && q % 2 == 1) {
+            q + 1
+        } else {
+            q
+        }
+    };
+    if x.is_sign_negative() {
+        out.push('-');
+    }
+    let mut b = itoa::Buffer::new();
+    out.push_str(b.format(tenths / 10));
+    out.push('.');
+    out.push(char::from(b'0' + (tenths % 10) as u8));
+}
+
 /// Append an integer as `format!("{v}")` would.
 pub fn push_int(out: &mut Vec<u8>, v: impl itoa::Integer) {
     let mut b = itoa::Buffer::new();
@@ -206,6 +250,45 @@ mod tests {
         assert!(short_exact(1394865425023536.25) && short_exact(1e18));
         assert!(!short_exact(0.1) && !short_exact(1.0 / 3.0) && !short_exact(1e30));
         assert!(!short_exact(0.0) && !short_exact(5e-324));
+    }
+
+    #[test]
+    fn one_decimal_matches_core_fmt() {
+        let mut s = 0x2545_F491_4F6C_DD1Du64;
+        for k in 0..400_000u64 {
+            s ^= s >> 12;
+            s ^= s << 25;
+            s ^= s >> 27;
+            let r = s.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+            // drawing coordinates, exact ties (k/20), tiny and huge values, random bits
+            let xs = [
+                (r % 4_000_000) as f64 * 0.013 - 20_000.0,
+                (k as f64) / 20.0 - 5000.0,
+                f64::from_bits(r),
+                (r % 1000) as f64 * 1e-7 - 5e-5,
+            ];
+            for x in xs {
+                let mut o = String::new();
+                push_fixed1(&mut o, x);
+                assert_eq!(o, format!("{x:.1}"), "{:#x}", x.to_bits());
+            }
+        }
+        for x in [
+            0.0,
+            -0.0,
+            0.05,
+            0.15,
+            0.25,
+            -0.25,
+            4.5e15,
+            1e300,
+            f64::NAN,
+            -f64::INFINITY,
+        ] {
+            let mut o = String::new();
+            push_fixed1(&mut o, x);
+            assert_eq!(o, format!("{x:.1}"), "{x:?}");
+        }
     }
 
     #[test]

@@ -32,13 +32,10 @@ fn bounds(points: &[[f64; 2]]) -> Rect {
 fn path(out: &mut String, class: &str, pts: &[[f64; 2]], close: bool, colour: &str) {
     let mut d = String::new();
     for (k, p) in pts.iter().enumerate() {
-        let _ = write!(
-            d,
-            "{}{:.1},{:.1}",
-            if k == 0 { 'M' } else { 'L' },
-            p[0],
-            p[1]
-        );
+        d.push(if k == 0 { 'M' } else { 'L' });
+        crate::num::push_fixed1(&mut d, p[0]);
+        d.push(',');
+        crate::num::push_fixed1(&mut d, p[1]);
     }
     if close {
         d.push('Z');

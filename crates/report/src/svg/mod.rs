@@ -239,15 +239,13 @@ fn extent(s: &Structure) -> f64 {
         .max(1e-6)
 }
 
+/// `M x,y L x,y ...` at one decimal (as `{:.1}`, [`crate::num::push_fixed1`]).
 fn path_d(out: &mut String, pts: impl Iterator<Item = [f64; 2]>) {
     for (i, p) in pts.enumerate() {
-        let _ = write!(
-            out,
-            "{}{:.1},{:.1}",
-            if i == 0 { 'M' } else { 'L' },
-            p[0],
-            p[1]
-        );
+        out.push(if i == 0 { 'M' } else { 'L' });
+        crate::num::push_fixed1(out, p[0]);
+        out.push(',');
+        crate::num::push_fixed1(out, p[1]);
     }
 }
 
