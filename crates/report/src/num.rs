@@ -207,7 +207,7 @@ mod tests {
             -5e-324,
             f64::MAX,
             f64::MIN_POSITIVE,
-            2.2250738585072009e-308,
+            f64::from_bits(0x000f_ffff_ffff_ffff),
             9007199254740993.0,
             0.3,
             1.0 / 3.0,
@@ -247,7 +247,7 @@ mod tests {
     #[test]
     fn short_expansions_are_found() {
         assert!(short_exact(0.5) && short_exact(1.25) && short_exact(3.0));
-        assert!(short_exact(1394865425023536.25) && short_exact(1e18));
+        assert!(short_exact(f64::from_bits(0x4313_d27d_a8ac_08c1)) && short_exact(1e18));
         assert!(!short_exact(0.1) && !short_exact(1.0 / 3.0) && !short_exact(1e30));
         assert!(!short_exact(0.0) && !short_exact(5e-324));
     }
