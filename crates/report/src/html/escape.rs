@@ -60,9 +60,48 @@ pub fn script_json(json: &str) -> String {
     out
 }
 
+/// serde_json's compact layout with the strings escaped as [`script_json`] escapes them:
+/// serialising with it writes `script_json(&serde_json::to_string(v))` without the two
+/// copies of a 100 MB page data. Outside strings JSON has none of these characters, and
+/// serde_json cuts a string into fragments only at ASCII characters it escapes, so a
+/// U+2028 is never split.
+pub struct ScriptFormatter;
+
+impl serde_json::ser::Formatter for ScriptFormatter {
+    fn write_string_fragment<W: ?Sized + std::io::Write>(
+        &mut self,
+        w: &mut W,
+        fragment: &str,
+    ) -> std::io::Result<()> {
+        if fragment
+            .bytes()
+            .any(|b| matches!(b, b'<' | b'>' | b'&' | 0xE2))
+        {
+            w.write_all(script_json(fragment).as_bytes())
+        } else {
+            w.write_all(fragment.as_bytes())
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_formatter_writes_what_script_json_gives() {
+        let v = serde_json::json!({
+            "a</script>": ["x & y", "<b>", 1.5, -2, null, true],
+            "s": "line\u{2028}sep\u{2029} \"q\" \\ \u{1} é → ∞",
+            "n": {"k": [0.1, 1e300, "&amp;"]}
+        });
+        let mut out = Vec::new();
+        let mut ser = serde_json::Serializer::with_formatter(&mut out, ScriptFormatter);
+        serde::Serialize::serialize(&v, &mut ser).unwrap();
+        let plain = serde_json::to_string(&v).unwrap();
+        assert_eq!(String::from_utf8(out).unwrap(), script_json(&plain));
+        assert!(script_json(&plain).contains("\\u2028"));
+    }
 
     #[test]
     fn text_has_no_markup_left() {

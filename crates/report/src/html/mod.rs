@@ -15,7 +15,7 @@ mod when;
 
 pub use when::report_date;
 
-use escape::{html, script_json};
+use escape::html;
 use pipedyn_engine::Outcome;
 use pipedyn_model::Model;
 
@@ -65,8 +65,7 @@ fn page(
     results: Option<serde_json::Value>,
 ) -> String {
     let data = data::page_data(model, source, outcome, date, results);
-    let json = script_json(&serde_json::to_string(&data).unwrap_or_else(|_| "{}".into()));
-    let mut out = String::with_capacity(json.len() + 200_000);
+    let mut out = String::with_capacity(4_000_000);
     out.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
     out.push_str(&format!(
         "<meta http-equiv=\"Content-Security-Policy\" content=\"{CSP}\">\n"
@@ -87,7 +86,17 @@ fn page(
     out.push_str(&sections::results(model, outcome));
     out.push_str(sections::TAIL_SECTIONS);
     out.push_str("<script type=\"application/json\" id=\"pd-data\">");
-    out.push_str(&json);
+    // the data straight into the page, made safe inside the element as it is written
+    let mut bytes = std::mem::take(&mut out).into_bytes();
+    let at = bytes.len();
+    let mut ser = serde_json::Serializer::with_formatter(&mut bytes, escape::ScriptFormatter);
+    if serde::Serialize::serialize(&data, &mut ser).is_err() {
+        bytes.truncate(at);
+        bytes.extend_from_slice(b"{}");
+    }
+    drop(data);
+    out = String::from_utf8(bytes)
+        .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned());
     out.push_str("</script>\n");
     for js in [APP_JS, PLOTS_JS, VIEW_JS] {
         out.push_str("<script>\n");
