@@ -14,15 +14,60 @@ use serde_json::{json, Map, Value};
 /// Tables with more rows than this are packed (smaller ones stay plain JSON).
 pub(super) const PACK_ROWS: usize = 32;
 
+/// The page's data document, serialised as the JSON object of these keys in sorted order
+/// (the order a `serde_json::Value` object writes them in, which the page had when it was
+/// one); the 100,000 nodes and the elements as rows written straight from the model, not
+/// as a tree of values.
+#[derive(serde::Serialize)]
+pub struct PageData<'a> {
+    analyses_requested: Value,
+    analysis_names: Vec<&'a str>,
+    code: Value,
+    code_points: Value,
+    combinations: Value,
+    date: &'a str,
+    elements: Vec<ElementRow<'a>>,
+    file: &'a str,
+    histories: Value,
+    load_cases: Vec<Value>,
+    /// `[label, x, y, z]`
+    nodes: Vec<(u32, f64, f64, f64)>,
+    results: Value,
+    spectra: Value,
+    supports: Vec<Value>,
+    title: &'a str,
+    units: Value,
+    version: &'static str,
+    vertical: u8,
+}
+
+/// One element of the page, keys in sorted order (see [`PageData`]).
+#[derive(serde::Serialize)]
+struct ElementRow<'a> {
+    bend_radius: Option<f64>,
+    expansion_joint: Option<Value>,
+    i: usize,
+    j: usize,
+    kind: &'static str,
+    label: u32,
+    material: Option<&'a str>,
+    od: Option<f64>,
+    reducer: Option<Value>,
+    rigid_mass: Option<f64>,
+    rigid_type: Option<&'static str>,
+    section: Option<&'a str>,
+    wall: Option<f64>,
+}
+
 /// The page's data document; `results`: the results document to embed (default: the
 /// one of `outcome`, [`crate::results_json::results_value`]).
-pub fn page_data(
-    model: &Model,
-    source: &str,
-    outcome: &Outcome,
-    date: &str,
+pub fn page_data<'a>(
+    model: &'a Model,
+    source: &'a str,
+    outcome: &'a Outcome,
+    date: &'a str,
     results: Option<Value>,
-) -> Value {
+) -> PageData<'a> {
     let s = &model.structure;
     // packed while built ([`super::packer`]); pack_tree below packs what is left
     let mut results = results.unwrap_or_else(|| {
@@ -33,12 +78,12 @@ pub fn page_data(
         code.remove("points"); // in columns below
     }
     pack_tree(&mut results, "");
-    let nodes: Vec<Value> = s
+    let nodes = s
         .nodes
         .iter()
-        .map(|n| json!([n.label, n.pos[0], n.pos[1], n.pos[2]]))
+        .map(|n| (n.label, n.pos[0], n.pos[1], n.pos[2]))
         .collect();
-    let elements: Vec<Value> = s
+    let elements = s
         .elements
         .iter()
         .enumerate()
@@ -53,24 +98,28 @@ pub fn page_data(
                 ElementKind::Reducer { .. } => "reducer",
             };
             let p = model.piping.elements.get(i);
-            json!({
-                "label": e.label, "i": a.0, "j": b.0, "kind": kind,
-                "section": p.map(|p| p.section.as_str()),
-                "material": p.map(|p| p.material.as_str()),
-                "od": p.map(|p| p.od), "wall": p.map(|p| p.wall),
-                "bend_radius": p.and_then(|p| match &p.component {
+            ElementRow {
+                label: e.label,
+                i: a.0,
+                j: b.0,
+                kind,
+                section: p.map(|p| p.section.as_str()),
+                material: p.map(|p| p.material.as_str()),
+                od: p.map(|p| p.od),
+                wall: p.map(|p| p.wall),
+                bend_radius: p.and_then(|p| match &p.component {
                     Component::Bend { radius, .. } => Some(*radius),
                     _ => None,
                 }),
-                "rigid_mass": p.and_then(|p| match &p.component {
+                rigid_mass: p.and_then(|p| match &p.component {
                     Component::Rigid { mass, .. } => Some(*mass),
                     _ => None,
                 }),
-                "rigid_type": p.and_then(|p| match &p.component {
+                rigid_type: p.and_then(|p| match &p.component {
                     Component::Rigid { part, .. } => Some(part.name()),
                     _ => None,
                 }),
-                "reducer": p.and_then(|p| match &p.component {
+                reducer: p.and_then(|p| match &p.component {
                     Component::Reducer(r) => Some(json!({
                         "od": [r.end_section(0).0, r.end_section(1).0],
                         "cone_angle_deg": r.cone_angle_deg,
@@ -78,14 +127,14 @@ pub fn page_data(
                     })),
                     _ => None,
                 }),
-                "expansion_joint": p.and_then(|p| match &p.component {
+                expansion_joint: p.and_then(|p| match &p.component {
                     Component::ExpansionJoint(j) => Some(json!({
                         "tied": j.tied,
                         "effective_area": j.effective_area,
                     })),
                     _ => None,
                 }),
-            })
+            }
         })
         .collect();
     let supports: Vec<Value> = model
@@ -113,26 +162,33 @@ pub fn page_data(
             })
         })
         .collect();
-    json!({
-        "title": model.title,
-        "file": source,
-        "date": date,
-        "version": env!("CARGO_PKG_VERSION"),
-        "units": units(model),
-        "vertical": match model.piping.vertical { pipedyn_model::Vertical::Y => 1, pipedyn_model::Vertical::Z => 2 },
-        "code": model.code.as_ref().map(|c| c.summary()),
-        "nodes": nodes,
-        "elements": elements,
-        "supports": supports,
-        "load_cases": load_cases,
-        "combinations": model.code.as_ref().map(|c| &c.combinations),
-        "analyses_requested": model.analyses.iter().map(super::describe::request).collect::<Vec<_>>(),
-        "analysis_names": outcome.analyses.iter().map(|a| a.name.as_str()).collect::<Vec<_>>(),
-        "results": results,
-        "code_points": code_points(outcome),
-        "histories": histories(outcome),
-        "spectra": super::describe::spectra(model, outcome),
-    })
+    PageData {
+        title: &model.title,
+        file: source,
+        date,
+        version: env!("CARGO_PKG_VERSION"),
+        units: units(model),
+        vertical: match model.piping.vertical {
+            pipedyn_model::Vertical::Y => 1,
+            pipedyn_model::Vertical::Z => 2,
+        },
+        code: json!(model.code.as_ref().map(|c| c.summary())),
+        nodes,
+        elements,
+        supports,
+        load_cases,
+        combinations: json!(model.code.as_ref().map(|c| &c.combinations)),
+        analyses_requested: json!(model
+            .analyses
+            .iter()
+            .map(super::describe::request)
+            .collect::<Vec<_>>()),
+        analysis_names: outcome.analyses.iter().map(|a| a.name.as_str()).collect(),
+        results,
+        code_points: code_points(outcome),
+        histories: histories(outcome),
+        spectra: super::describe::spectra(model, outcome),
+    }
 }
 
 /// Factor and symbol from SI to the model's units per quantity (`value × factor`).
