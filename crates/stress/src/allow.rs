@@ -11,7 +11,7 @@
 //!   ("minimum metal temperature").
 //! - Pressure: the largest of the element's pressures in the combination's pressure states.
 
-use crate::error::{at, StressError};
+use crate::error::{at_with, StressError};
 use pipedyn_codes::allowables::basic_allowable;
 use pipedyn_codes::b31_3::pressure::YMaterial;
 use pipedyn_model::code::{builtin_allowables as builtin, CodeSettings, Combination};
@@ -48,10 +48,10 @@ pub fn allowable(
     e: &ElementPiping,
     temp_c: f64,
 ) -> Result<MaterialAllowable, StressError> {
-    let place = format!("element {}-{} at {temp_c:.1} °C", e.run.0, e.run.1);
+    let place = || format!("element {}-{} at {temp_c:.1} °C", e.run.0, e.run.1);
     if let Some((_, u)) = settings.allowables.iter().find(|(m, _)| *m == e.material) {
         return Ok(MaterialAllowable {
-            s: u.at(temp_c).map_err(at(place))?,
+            s: u.at(temp_c).map_err(at_with(place))?,
             s_u: u.s_u,
             s_y: u.s_y,
             ferrous: u.ferrous,
@@ -64,7 +64,7 @@ pub fn allowable(
             material: e.material.clone(),
         });
     };
-    let a = basic_allowable(m, settings.edition, temp_c).map_err(at(place))?;
+    let a = basic_allowable(m, settings.edition, temp_c).map_err(at_with(place))?;
     Ok(MaterialAllowable {
         s: a.s,
         s_u: a.s_u,

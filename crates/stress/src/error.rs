@@ -40,3 +40,13 @@ pub(crate) fn at(place: impl Into<String>) -> impl FnOnce(CodeError) -> StressEr
     let place = place.into();
     move |source| StressError::Code { place, source }
 }
+
+/// [`at`] with the place written only when there is an error (the checks ask for it at
+/// every stress point of every combination: formatting it each time was 7 % of a design
+/// advisor's run).
+pub(crate) fn at_with(place: impl FnOnce() -> String) -> impl FnOnce(CodeError) -> StressError {
+    move |source| StressError::Code {
+        place: place(),
+        source,
+    }
+}

@@ -9,7 +9,7 @@
 //! by eq. (15)'s longitudinal stress at the test pressure ≤ 0.9 S_y (para. 102.3.3(B)).
 
 use crate::allow::{allowable, pressure, sustained_temperature, temperatures};
-use crate::error::{at, StressError};
+use crate::error::{at_with, StressError};
 use crate::points::Point;
 use pipedyn_codes::b31_1::{self, OccasionalDuration};
 use pipedyn_codes::b31_1_pressure;
@@ -93,7 +93,7 @@ pub fn evaluate(
     let ed = st.edition;
     let c = cx.combination;
     let e = &cx.model.piping.elements[p.element];
-    let place = format!("{} {}", c.name, p.label());
+    let place = || format!("{} {}", c.name, p.label());
     let pr = if with_pressure { pressure(e, c) } else { 0.0 };
     let b31_1 = ed.family() == CodeFamily::B31_1;
     match c.category {
@@ -109,7 +109,7 @@ pub fn evaluate(
                     }
                     _ => b31_1::occasional(ed, &p.section, &p.sif, loads, &zero, pr),
                 }
-                .map_err(at(&place))?;
+                .map_err(at_with(place))?;
                 let limit = match c.category {
                     StressCategory::Sustained => b31_1::sustained_limit(ed, a.s),
                     StressCategory::Occasional => b31_1::occasional_limit(
@@ -127,7 +127,7 @@ pub fn evaluate(
                     // para. 102.3.3(B): 0.9 S_y at test temperature
                     _ => b31_1_pressure::hydrotest_limit(ed, a.s_y),
                 }
-                .map_err(at(&place))?;
+                .map_err(at_with(place))?;
                 return Ok(Evaluated {
                     stress: r.stress,
                     limit,
@@ -152,13 +152,13 @@ pub fn evaluate(
                 form,
                 p.z_eff.map(|z| z.1),
             )
-            .map_err(at(&place))?;
+            .map_err(at_with(place))?;
             let limit = match c.category {
                 StressCategory::Sustained => sustained_limit(ed, a.s, st.weld_strength_reduction),
                 StressCategory::Occasional => occasional_limit(ed, a.s),
                 _ => hydrotest_limit(ed, a.s_y),
             }
-            .map_err(at(&place))?;
+            .map_err(at_with(place))?;
             Ok(Evaluated {
                 stress: r.s_l,
                 limit,
@@ -184,11 +184,11 @@ pub fn evaluate(
                 tensile_strength: ah.s_u,
                 metal_temperature_c: t_h,
             };
-            let f = stress_range_factor(ed, n, &fm).map_err(at(&place))?;
+            let f = stress_range_factor(ed, n, &fm).map_err(at_with(place))?;
             if b31_1 {
-                let r = b31_1::expansion(ed, &p.section, &p.sif, loads).map_err(at(&place))?;
+                let r = b31_1::expansion(ed, &p.section, &p.sif, loads).map_err(at_with(place))?;
                 let limit =
-                    b31_1::expansion_limit(ed, &f, ac.s, ah.s, s_l_sus).map_err(at(&place))?;
+                    b31_1::expansion_limit(ed, &f, ac.s, ah.s, s_l_sus).map_err(at_with(place))?;
                 return Ok(Evaluated {
                     stress: r.stress,
                     limit,
@@ -209,10 +209,10 @@ pub fn evaluate(
             }
             let r =
                 displacement_stress_range_z(ed, &p.section, &p.sif, loads, p.z_eff.map(|z| z.0))
-                    .map_err(at(&place))?;
-            let l1a = allowable_range(ed, &f, ac.s, ah.s, None).map_err(at(&place))?;
+                    .map_err(at_with(place))?;
+            let l1a = allowable_range(ed, &f, ac.s, ah.s, None).map_err(at_with(place))?;
             let l1b = if ah.s > s_l_sus {
-                Some(allowable_range(ed, &f, ac.s, ah.s, Some(s_l_sus)).map_err(at(&place))?)
+                Some(allowable_range(ed, &f, ac.s, ah.s, Some(s_l_sus)).map_err(at_with(place))?)
             } else {
                 None
             };

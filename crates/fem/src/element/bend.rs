@@ -36,6 +36,10 @@ pub struct Bend {
     angle: f64,
     props: BeamProps,
     flexibility: f64,
+    /// [`Bend::cantilever_stiffness`], computed once (the arc quadrature and the 6×6
+    /// inversion were a quarter of a design advisor's run, asked for by every assembly,
+    /// load vector and force recovery of the same mesh element).
+    cantilever: std::sync::OnceLock<Mat6>,
 }
 
 /// Why a bend's geometry is invalid.
@@ -78,6 +82,7 @@ impl Bend {
             angle,
             props,
             flexibility,
+            cantilever: std::sync::OnceLock::new(),
         })
     }
 
@@ -156,8 +161,15 @@ impl Bend {
         pts
     }
 
-    /// 6×6 stiffness of end j cantilevered from end i.
+    /// 6×6 stiffness of end j cantilevered from end i (computed on first use, then kept).
     fn cantilever_stiffness(&self) -> Mat6 {
+        *self
+            .cantilever
+            .get_or_init(|| self.arc_cantilever_stiffness())
+    }
+
+    /// The inverse of the arc's flexibility `F = ∫ Hᵀ D H ds` at end j.
+    fn arc_cantilever_stiffness(&self) -> Mat6 {
         let d = self.compliance();
         let mut f = [[0.0; 6]; 6];
         for (phi, ds) in self.quadrature() {
