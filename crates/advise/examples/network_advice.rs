@@ -4,6 +4,7 @@
 //! ```sh
 //! cargo run --release -p pipedyn-advise --example network_advice          # composed models
 //! cargo run --release -p pipedyn-advise --example network_advice -- parse # every set parsed
+//! cargo run --release -p pipedyn-advise --example network_advice -- full  # no bounds: every set in full
 //! cargo run --release -p pipedyn-advise --example network_advice -- write FILE # the model
 //! ```
 
@@ -25,18 +26,23 @@ fn main() {
         pipedyn_model::parse(&text, "network.toml").expect("valid");
     }
     let parse = t.elapsed().as_secs_f64() / reps as f64;
+    let arg = |a: &str| args.iter().any(|x| x == a);
     let options = pipedyn_advise::Options {
-        compose: args.first().map(String::as_str) != Some("parse"),
+        compose: !arg("parse"),
+        bounds: !arg("full"),
     };
     let a = pipedyn_advise::advise_with(&text, "network.toml", options).expect("advice");
     println!("{}", pipedyn_advise::report::text(&a));
     println!(
-        "candidates {n}, threads {}, compose {}: {} evaluations, {:.2} s of evaluations ({:.1} per second), {:.2} s in all; one parse {:.1} ms",
+        "candidates {n}, threads {}, compose {}, bounds {}: {} sets ({} in full, {} bound runs), {:.2} s of evaluations ({:.1} sets per second), {:.2} s in all; one parse {:.1} ms",
         rayon::current_num_threads(),
         options.compose,
+        options.bounds,
+        a.sets,
         a.evaluations,
+        a.bound_evaluations,
         a.eval_seconds,
-        a.evaluations as f64 / a.eval_seconds,
+        a.sets as f64 / a.eval_seconds,
         a.seconds,
         parse * 1e3
     );

@@ -103,6 +103,23 @@ impl Evaluation {
 
 /// Measure every goal of `settings` on `outcome` (a run of `model`).
 pub fn evaluate(model: &Model, settings: &AdviseSettings, outcome: &Outcome) -> Evaluation {
+    measure(model, settings, outcome, true)
+}
+
+/// The goals that need no modes (every goal but the separations and the minimum first
+/// frequency) on `outcome`, a run of `model` without its modal analyses: the bound of
+/// [`crate::evaluator::Evaluator::bounds`]. Each is the goal of the full run's
+/// [`evaluate`], value and text, except `Solved`, which the full run can only raise (it
+/// also counts the modal analyses).
+pub fn evaluate_without_modes(
+    model: &Model,
+    settings: &AdviseSettings,
+    outcome: &Outcome,
+) -> Evaluation {
+    measure(model, settings, outcome, false)
+}
+
+fn measure(model: &Model, settings: &AdviseSettings, outcome: &Outcome, modes: bool) -> Evaluation {
     let mut goals = Vec::new();
     let failed: Vec<String> = outcome
         .analyses
@@ -125,8 +142,10 @@ pub fn evaluate(model: &Model, settings: &AdviseSettings, outcome: &Outcome) -> 
     if let Some(limit) = settings.ratio_limit {
         code(outcome, limit, &mut goals);
     }
-    separation(model, outcome, &mut goals);
-    if let Some(f_min) = settings.min_frequency_hz {
+    if modes {
+        separation(model, outcome, &mut goals);
+    }
+    if let Some(f_min) = settings.min_frequency_hz.filter(|_| modes) {
         let first = outcome
             .analyses
             .iter()

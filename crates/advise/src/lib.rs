@@ -84,8 +84,13 @@ pub struct Advice {
     pub conflicts: Vec<Conflict>,
     /// The user's file with `best`'s additions inserted.
     pub modified_source: String,
-    /// Model runs made (distinct candidate sets).
+    /// Model runs made in full (distinct candidate sets).
     pub evaluations: usize,
+    /// Runs without the modal analyses made for bounds (sets not run in full, or run in
+    /// full after their bound).
+    pub bound_evaluations: usize,
+    /// Distinct candidate sets evaluated (in full or as a bound).
+    pub sets: usize,
     /// Wall time of those runs, s.
     pub eval_seconds: f64,
     /// Wall time of the whole search, s.
@@ -107,11 +112,18 @@ pub struct Options {
     /// ([`lowering`]); `false`: parse the modified file text of every set (the reference
     /// the composed models are tested against).
     pub compose: bool,
+    /// Let the search run a set without its modal analyses first and in full only when
+    /// that bound could change its choice (`crate::search`, `evaluator::Evaluator::bounds`);
+    /// `false`: every set in full (the reference the bounded search is tested against).
+    pub bounds: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { compose: true }
+        Options {
+            compose: true,
+            bounds: true,
+        }
     }
 }
 
@@ -135,7 +147,7 @@ pub fn advise_with(source: &str, file: &str, options: Options) -> Result<Advice,
     } else {
         &[]
     };
-    let mut ev = Evaluator::new(model, source, file, &settings, candidates);
+    let mut ev = Evaluator::new(model, source, file, &settings, candidates, options.bounds);
     let initial = ev.one(&[]);
     let (best, alts) = search::search(&mut ev);
     let stop = best.stop;
@@ -157,6 +169,8 @@ pub fn advise_with(source: &str, file: &str, options: Options) -> Result<Advice,
         stop,
         alternatives,
         evaluations: ev.runs,
+        bound_evaluations: ev.bound_runs,
+        sets: ev.sets(),
         eval_seconds: ev.seconds,
         split: ev.split,
         seconds: started.elapsed().as_secs_f64(),

@@ -139,10 +139,12 @@ pub fn text(a: &Advice) -> String {
     }
     let _ = writeln!(
         out,
-        "Search: {} model evaluations in {:.2} s ({:.1} per second), {:.2} s in all",
-        a.evaluations,
+        "Search: {} candidate sets in {:.2} s ({:.1} per second; {} model evaluations in full, {} without the modal analyses as bounds), {:.2} s in all",
+        a.sets,
         a.eval_seconds,
-        a.evaluations as f64 / a.eval_seconds.max(1e-9),
+        a.sets as f64 / a.eval_seconds.max(1e-9),
+        a.evaluations,
+        a.bound_evaluations,
         a.seconds
     );
     out

@@ -120,6 +120,7 @@ fn same_answer_on_one_and_two_threads() {
     );
     assert_eq!(a.modified_source, b.modified_source);
     assert_eq!(a.evaluations, b.evaluations);
+    assert_eq!(a.bound_evaluations, b.bound_evaluations);
 }
 
 #[test]

@@ -86,8 +86,24 @@ fn composed_advice_equals_the_advice_from_parsed_files() {
         if let Some((a, b)) = edit {
             src = src.replace(a, b);
         }
-        let fast = advise_with(&src, name, Options { compose: true }).expect("advice");
-        let full = advise_with(&src, name, Options { compose: false }).expect("advice");
+        let fast = advise_with(
+            &src,
+            name,
+            Options {
+                compose: true,
+                bounds: false,
+            },
+        )
+        .expect("advice");
+        let full = advise_with(
+            &src,
+            name,
+            Options {
+                compose: false,
+                bounds: false,
+            },
+        )
+        .expect("advice");
         assert_eq!(fast.initial, full.initial, "{name}");
         assert_eq!(fast.best.eval, full.best.eval, "{name}");
         assert_eq!(fast.modified_source, full.modified_source, "{name}");

@@ -19,8 +19,15 @@ use pipedyn_netgen::route::Sup;
 pub const CANDIDATES: usize = 200;
 
 /// The model file text and its number of candidate locations.
+#[allow(dead_code)] // not used by every target that includes this module
 pub fn network_model() -> (String, usize) {
-    let net = pipedyn_netgen::generate(&pipedyn_netgen::Params::new(1000, 1)).expect("generate");
+    network_model_of(1000, CANDIDATES)
+}
+
+/// The same model made of a network of `nodes` nodes (seed 1) with up to `candidates`
+/// candidate rests.
+pub fn network_model_of(nodes: usize, candidates: usize) -> (String, usize) {
+    let net = pipedyn_netgen::generate(&pipedyn_netgen::Params::new(nodes, 1)).expect("generate");
     let mut text = String::with_capacity(net.toml.len() + 8192);
     for line in net.toml.lines() {
         text.push_str(line);
@@ -42,8 +49,8 @@ pub fn network_model() -> (String, usize) {
         .map(|p| p.0)
         .filter(|&n| !supported(n))
         .collect();
-    let nodes: Vec<u32> = (0..CANDIDATES.min(free.len()))
-        .map(|i| free[i * free.len() / CANDIDATES.min(free.len())])
+    let nodes: Vec<u32> = (0..candidates.min(free.len()))
+        .map(|i| free[i * free.len() / candidates.min(free.len())])
         .collect();
     // the occasional load: a lateral wind force at two nodes of the first header run
     let (w1, w2) = (net.numbered.positions[4].0, net.numbered.positions[8].0);
