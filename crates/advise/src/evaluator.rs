@@ -91,12 +91,18 @@ impl<'a> Evaluator<'a> {
         let bounded = use_bounds
             && base.analyses.iter().all(|r| modal(r) || stat(r))
             && base.analyses.iter().any(modal);
-        let static_names = base
+        let static_names: Vec<String> = base
             .analyses
             .iter()
             .filter(|r| stat(r))
             .map(|r| r.name().to_string())
             .collect();
+        // the bound run selects the static analyses by name
+        let bounded = bounded
+            && !base
+                .analyses
+                .iter()
+                .any(|r| modal(r) && static_names.iter().any(|n| n == r.name()));
         let lowering = Lowering::new(base, source, file, compose);
         let mut split = Split::new();
         split.insert(
