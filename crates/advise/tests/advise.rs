@@ -51,6 +51,61 @@ fn overstressed_line_gets_rests_next_to_the_hand_fix() {
     assert!(text.contains("sustained ratio"), "{text}");
 }
 
+/// The water-hammer line without its line stop: SUS + the surge time history fails the
+/// occasional allowable (B31.3 para. 302.3.6(a)); one line stop on the rack (cost 2, cheaper
+/// than a snubber, and a snubber acts laterally where the surge pushes axially) brings it
+/// within, and the modified file passes a full run, its occasional ratio the advisor's.
+#[test]
+fn water_hammer_line_gets_a_line_stop_within_the_occasional_allowable() {
+    let (src, file) = example("water_hammer.toml");
+    let occasional = |src: &str| {
+        let m = pipedyn_model::parse(src, "w.toml").expect("valid");
+        let o = pipedyn_engine::run(&m, &pipedyn_engine::RunOptions::default());
+        match &o.code_check {
+            Some(pipedyn_engine::CodeOutcome::Checked { check, .. }) => {
+                check
+                    .verdict
+                    .worst
+                    .iter()
+                    .find(|w| w.category == pipedyn_codes::Category::Occasional)
+                    .expect("occasional checks")
+                    .worst
+                    .ratio
+            }
+            _ => panic!("the code check ran"),
+        }
+    };
+    let before = occasional(&src);
+    assert!(
+        before > 1.5,
+        "the surge overstresses the line as given: {before}"
+    );
+    assert!(!passes(&src));
+    let a = advise(&src, &file).expect("advice");
+    assert!(a.feasible(), "{}", pipedyn_advise::report::text(&a));
+    assert_eq!(
+        a.best.additions.len(),
+        1,
+        "{}",
+        pipedyn_advise::report::text(&a)
+    );
+    let add = &a.best.additions[0];
+    assert_eq!(add.candidate.kind, pipedyn_model::advise::AddKind::LineStop);
+    assert!((30..=60).contains(&add.candidate.node));
+    let occ = add
+        .effects
+        .iter()
+        .find(|e| e.goal == Goal::Code(pipedyn_codes::Category::Occasional))
+        .expect("the addition names the occasional ratio it fixed");
+    assert!(occ.before.violation > 0.0 && occ.after.violation <= 0.0);
+    assert!(
+        passes(&a.modified_source),
+        "the modified model passes in full"
+    );
+    let after = occasional(&a.modified_source);
+    assert!(after <= 1.0, "{after}");
+}
+
 #[test]
 fn impossible_ratio_is_reported_infeasible_with_the_best_partial_result() {
     let (src, file) = example("overstressed.toml");
