@@ -115,7 +115,7 @@ fn one(
     }
     let tabled = matches!(standard, Standard::Api610 | Standard::User);
     let centre = equipment_table::centre(ctx, e, standard)?;
-    if tabled {
+    let reference = if tabled {
         if let Some(&i) = explicit.first() {
             let span = r.nozzle[i]
                 .get_ref()
@@ -125,37 +125,30 @@ fn one(
             return Err(bad(ctx, span, "`reference` applies to NEMA SM23 and API 617 (their combined check); API 610 resolves the loads at the pump `centre`"));
         }
         equipment_table::allowables(ctx, e, standard, &mut nozzles)?;
-        let reference = equipment_table::pump_nozzles(ctx, e, standard, &nozzles)?;
-        return Ok(Equipment {
-            name: r.name.get_ref().clone(),
-            standard,
-            axes,
-            nozzles,
-            reference,
-            centre,
-        });
-    }
-    equipment_table::no_table_keys(ctx, e, standard)?;
-    let reference = match explicit.as_slice() {
-        [i] => *i,
-        [] => {
-            let role = standard.reference_role();
-            let of_role: Vec<usize> = (0..nozzles.len())
-                .filter(|&i| nozzles[i].role == role)
-                .collect();
-            match (of_role.as_slice(), nozzles.len()) {
-                ([i], _) => *i,
-                (_, 1) => 0,
-                ([], _) => return Err(conflict(ctx, e.span(), format!("the combined check of {} resolves the loads of all nozzles at the {} nozzle: give a nozzle role = \"{}\", or mark one `reference = true`", standard.name(), role.name(), role.name()))),
-                _ => return Err(conflict(ctx, e.span(), format!("{} {} nozzles: mark the one the combined loads are resolved at `reference = true`", of_role.len(), role.name()))),
+        equipment_table::pump_nozzles(ctx, e, standard, &nozzles)?
+    } else {
+        equipment_table::no_table_keys(ctx, e, standard)?;
+        match explicit.as_slice() {
+            [i] => *i,
+            [] => {
+                let role = standard.reference_role();
+                let of_role: Vec<usize> = (0..nozzles.len())
+                    .filter(|&i| nozzles[i].role == role)
+                    .collect();
+                match (of_role.as_slice(), nozzles.len()) {
+                    ([i], _) => *i,
+                    (_, 1) => 0,
+                    ([], _) => return Err(conflict(ctx, e.span(), format!("the combined check of {} resolves the loads of all nozzles at the {} nozzle: give a nozzle role = \"{}\", or mark one `reference = true`", standard.name(), role.name(), role.name()))),
+                    _ => return Err(conflict(ctx, e.span(), format!("{} {} nozzles: mark the one the combined loads are resolved at `reference = true`", of_role.len(), role.name()))),
+                }
             }
-        }
-        _ => {
-            return Err(conflict(
-                ctx,
-                e.span(),
-                "more than one nozzle has `reference = true`",
-            ))
+            _ => {
+                return Err(conflict(
+                    ctx,
+                    e.span(),
+                    "more than one nozzle has `reference = true`",
+                ))
+            }
         }
     };
     Ok(Equipment {
