@@ -162,6 +162,13 @@ pub fn deck_end_forces(system: &System, vectors: &[&[f64]]) -> Vec<Vec<[f64; 12]
     per_vector
 }
 
+/// End forces of deck element `e` for one free-DOF vector (as [`deck_end_forces`]: end i
+/// from its first mesh piece, end j from its last, each in its local axes), for the few
+/// elements whose histories or harmonic amplitudes are asked for.
+pub(crate) fn element(system: &System, e: usize, u: &[f64]) -> [f64; 12] {
+    DeckRows::new(system, e).apply(u)
+}
+
 /// Every deck element's end-force rows, kept for vectors that arrive one at a time (the
 /// steps of a direct integration): about 1.3 kB per element.
 #[derive(Debug, Clone)]

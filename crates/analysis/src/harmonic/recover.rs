@@ -3,30 +3,10 @@
 //! displacements, so the real and imaginary parts of a harmonic response, or the modal
 //! shapes of a superposition, are recovered separately and combined.
 
-use pipedyn_fem::{Eq, NodeIx, Partitioned, System};
+use pipedyn_fem::{NodeIx, Partitioned, System};
 
-/// Internal end forces of deck element `e` (end i from its first mesh piece, end j from its
-/// last; each end in its local axes N, V_y, V_z, T, M_y, M_z as in the static results).
-/// No element equivalent loads: dynamic loads here are nodal (forces, or the inertia of a
-/// base excitation, which the mass matrix already puts on the nodes).
-pub(crate) fn element_end_forces(system: &System, e: usize, u_free: &[f64]) -> [f64; 12] {
-    let range = system.mesh.pieces[e].clone();
-    let forces = |me: usize| {
-        let el = &system.mesh.elements[me];
-        let ue: [f64; 12] = std::array::from_fn(|k| match system.dofs.eq(el.nodes[k / 6], k % 6) {
-            Eq::Free(i) => u_free[i],
-            Eq::Held(_) => 0.0,
-        });
-        el.model.as_element().end_forces(&ue, &[0.0; 12])
-    };
-    let first = forces(range.start);
-    let last = if range.len() == 1 {
-        first
-    } else {
-        forces(range.end - 1)
-    };
-    std::array::from_fn(|k| if k < 6 { first[k] } else { last[k] })
-}
+/// Internal end forces of deck element `e` for one free-DOF vector.
+pub(crate) use crate::end_forces::element as element_end_forces;
 
 /// Deck nodes with a support (snubbers included: the dynamic regime).
 pub(crate) use crate::support_loads::supported_nodes;
