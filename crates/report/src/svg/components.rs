@@ -6,17 +6,40 @@
 use super::place::Rect;
 use std::fmt::Write;
 
-/// Frame of an element drawn from `a` to `b` on the sheet: its centre, unit direction and
-/// unit normal.
-fn frame(a: [f64; 2], b: [f64; 2]) -> ([f64; 2], [f64; 2], [f64; 2], f64) {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len = (dx * dx + dy * dy).sqrt();
-    let (d, n) = if len > 1e-9 {
-        ([dx / len, dy / len], [-dy / len, dx / len])
-    } else {
-        ([1.0, 0.0], [0.0, 1.0])
-    };
-    ([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0], d, n, len)
+/// Frame of an element drawn from `a` to `b` on the sheet (px): its centre, unit direction,
+/// unit normal and length; the in-line fittings' symbols use it too.
+pub(super) struct SheetFrame {
+    pub c: [f64; 2],
+    d: [f64; 2],
+    n: [f64; 2],
+    pub len: f64,
+}
+
+impl SheetFrame {
+    pub fn new(a: [f64; 2], b: [f64; 2]) -> SheetFrame {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len = (dx * dx + dy * dy).sqrt();
+        let (d, n) = if len > 1e-9 {
+            ([dx / len, dy / len], [-dy / len, dx / len])
+        } else {
+            ([1.0, 0.0], [0.0, 1.0])
+        };
+        SheetFrame {
+            c: [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0],
+            d,
+            n,
+            len,
+        }
+    }
+
+    /// The point `along` the element and `across` it from the centre.
+    pub fn at(&self, along: f64, across: f64) -> [f64; 2] {
+        let (c, d, n) = (self.c, self.d, self.n);
+        [
+            c[0] + d[0] * along + n[0] * across,
+            c[1] + d[1] * along + n[1] * across,
+        ]
+    }
 }
 
 fn bounds(points: &[[f64; 2]]) -> Rect {
@@ -58,13 +81,8 @@ pub fn reducer(
     flat_side: Option<f64>,
     colour: &str,
 ) -> Rect {
-    let (c, d, n, len) = frame(a, b);
-    let at = |along: f64, across: f64| {
-        [
-            c[0] + d[0] * along + n[0] * across,
-            c[1] + d[1] * along + n[1] * across,
-        ]
-    };
+    let f = SheetFrame::new(a, b);
+    let (at, len) = (|along, across| f.at(along, across), f.len);
     let h = (len / 2.0).clamp(z * 0.5, z * 1.2);
     let (wa, wb) = if large_at_a {
         (z * 0.8, z * 0.45)
@@ -91,13 +109,8 @@ pub fn reducer(
 /// A bellows expansion joint from `a` to `b` (px): the convolutions, and the tie rods of a
 /// tied joint. Returns the box it covers.
 pub fn joint(out: &mut String, a: [f64; 2], b: [f64; 2], z: f64, tied: bool, colour: &str) -> Rect {
-    let (c, d, n, len) = frame(a, b);
-    let at = |along: f64, across: f64| {
-        [
-            c[0] + d[0] * along + n[0] * across,
-            c[1] + d[1] * along + n[1] * across,
-        ]
-    };
+    let f = SheetFrame::new(a, b);
+    let (at, len) = (|along, across| f.at(along, across), f.len);
     let h = (len / 2.0).clamp(z * 0.6, z * 1.4);
     let w = z * 0.7;
     // six convolutions: the zigzag between the two end collars

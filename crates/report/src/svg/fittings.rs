@@ -17,20 +17,8 @@ pub fn draw(
     z: f64,
     colour: &str,
 ) -> Option<Rect> {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len = (dx * dx + dy * dy).sqrt();
-    let (d, n) = if len > 1e-9 {
-        ([dx / len, dy / len], [-dy / len, dx / len])
-    } else {
-        ([1.0, 0.0], [0.0, 1.0])
-    };
-    let c = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
-    let at = |along: f64, across: f64| {
-        [
-            c[0] + d[0] * along + n[0] * across,
-            c[1] + d[1] * along + n[1] * across,
-        ]
-    };
+    let f = super::components::SheetFrame::new(a, b);
+    let (at, c, len) = (|along, across| f.at(along, across), f.c, f.len);
     let bar = |out: &mut String, along: f64, half: f64| {
         let (p, q) = (at(along, -half), at(along, half));
         let _ = write!(out, "M{:.1},{:.1}L{:.1},{:.1}", p[0], p[1], q[0], q[1]);
