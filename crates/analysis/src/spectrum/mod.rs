@@ -151,11 +151,11 @@ pub fn solve(
         .into_par_iter()
         .map(|r| r.flatten())
         .collect();
-    let n_q_all = shape_responses.first().map_or(0, |q| q.len());
+    let n_q = shape_responses.first().map_or(0, |q| q.len());
     let reaction_offset = 6 * s.nodes.len() + 12 * s.elements.len();
     let sum_reactions = |v: &[f64]| -> [f64; 3] {
         let mut out = [0.0; 3];
-        for c in v[reaction_offset..n_q_all].chunks_exact(6) {
+        for c in v[reaction_offset..n_q].chunks_exact(6) {
             for k in 0..3 {
                 out[k] += c[k];
             }
@@ -303,7 +303,6 @@ pub fn solve(
             });
         }
     }
-    let n_q = shape_responses.first().map_or(0, |q| q.len());
     let mut directions: Vec<[f64; 3]> = Vec::new();
     for src in &sources {
         if !directions.iter().any(|d| same_direction(*d, src.direction)) {
@@ -312,7 +311,15 @@ pub fn solve(
     }
     let corr = ModalCorrelation::new(p.modal_combination, &freq, &zeta);
     let cols: Vec<&[f64]> = shape_responses.iter().map(|v| v.as_slice()).collect();
-    let periodic = periodic_parts(&corr, &sources, &cols, n_q);
+    // a direction of support groups combined by ABS takes the modal rule of the summed
+    // magnitudes, not each source's periodic part
+    let needed: Vec<bool> = sources
+        .iter()
+        .map(|s| {
+            !(by_groups(&sources, s.direction) && p.group_combination == GroupCombination::Abs)
+        })
+        .collect();
+    let periodic = periodic_parts(&corr, &sources, &needed, &cols, n_q);
     let mut per_direction: Vec<Vec<f64>> = Vec::new();
     for dir in &directions {
         let members: Vec<(&Source, &[f64])> = sources
@@ -321,7 +328,7 @@ pub fn solve(
             .filter(|(s, _)| same_direction(s.direction, *dir))
             .map(|(s, per)| (s, per.as_slice()))
             .collect();
-        let combined = if members.len() > 1 || members.iter().any(|(m, _)| m.grouped) {
+        let combined = if by_groups(&sources, *dir) {
             combine_groups(p, &corr, &members, &cols, freq.len())
         } else {
             combine_source(members[0].0, members[0].1, &cols)
@@ -345,6 +352,15 @@ pub fn solve(
     Ok(result)
 }
 
+/// Whether the sources along `dir` combine as support groups (several, or any grouped).
+fn by_groups(sources: &[Source], dir: [f64; 3]) -> bool {
+    let members: Vec<&Source> = sources
+        .iter()
+        .filter(|s| same_direction(s.direction, dir))
+        .collect();
+    members.len() > 1 || members.iter().any(|m| m.grouped)
+}
+
 fn same_direction(a: [f64; 3], b: [f64; 3]) -> bool {
     (0..3).all(|k| (a[k] - b[k]).abs() < 1e-12)
 }
@@ -353,23 +369,27 @@ fn same_direction(a: [f64; 3], b: [f64; 3]) -> bool {
 /// rule: for a quadratic rule all sources in one product
 /// (`pipedyn_linalg::quadratic_forms_scaled`: the same shapes and correlation, one factor
 /// per mode and source), for ABS the sum of magnitudes.
+/// Sources not `needed` get an empty part.
 fn periodic_parts(
     corr: &ModalCorrelation,
     sources: &[Source],
+    needed: &[bool],
     cols: &[&[f64]],
     n_q: usize,
 ) -> Vec<Vec<f64>> {
     let scales: Vec<Vec<f64>> = sources
         .iter()
-        .map(|src| {
+        .zip(needed)
+        .filter(|(_, &n)| n)
+        .map(|(src, _)| {
             (0..src.factor.len())
                 .map(|i| (1.0 - src.alpha[i] * src.alpha[i]).max(0.0).sqrt() * src.factor[i])
                 .collect()
         })
         .collect();
-    match corr.quadratic() {
+    let mut parts = match corr.quadratic() {
         Some((pm, abs)) => {
-            let mut outs = vec![vec![0.0; n_q]; sources.len()];
+            let mut outs = vec![vec![0.0; n_q]; scales.len()];
             let scale_refs: Vec<&[f64]> = scales.iter().map(|v| v.as_slice()).collect();
             let mut out_refs: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
             pipedyn_linalg::quadratic_forms_scaled(cols, &scale_refs, &pm, abs, &mut out_refs);
@@ -382,6 +402,17 @@ fn periodic_parts(
             .map(|scale| modal_rule(corr, cols, scale, false, n_q))
             .collect(),
     }
+    .into_iter();
+    needed
+        .iter()
+        .map(|&n| {
+            if n {
+                parts.next().expect("one part per needed source")
+            } else {
+                Vec::new()
+            }
+        })
+        .collect()
 }
 
 /// One source: its periodic part (by the modal rule, [`periodic_parts`]) with the rigid
