@@ -41,7 +41,10 @@ pub fn quadratic_forms_scaled(
     assert_eq!(outs.len(), n_s, "one output per scaling");
     assert!(scales.iter().all(|s| s.len() == n), "one scale per column");
     assert_eq!(p.len(), n * n, "P is n × n");
-    let rows = outs.first().map_or(0, |o| o.len());
+    if n_s == 0 {
+        return; // no scaling, nothing to form
+    }
+    let rows = outs[0].len();
     assert!(
         outs.iter().all(|o| o.len() == rows),
         "outputs of equal length"
@@ -202,5 +205,12 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// No scaling: nothing is formed (the columns' length is not the outputs' then).
+    #[test]
+    fn no_scaling_forms_nothing() {
+        let col = vec![1.0; 10];
+        quadratic_forms_scaled(&[&col], &[], &[1.0], false, &mut []);
     }
 }
