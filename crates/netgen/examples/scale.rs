@@ -28,17 +28,37 @@ fn mib(key: &str) -> String {
     status_kib(key).map_or("n/a".into(), |k| format!("{:.0}", k as f64 / 1024.0))
 }
 
-struct Clock(Instant);
+/// CPU time of the process so far (user + system, all threads), from /proc/self/stat
+/// (fields 14 and 15, in clock ticks of 1/100 s on Linux); 0 where not available.
+fn cpu_seconds() -> f64 {
+    let Ok(s) = std::fs::read_to_string("/proc/self/stat") else {
+        return 0.0;
+    };
+    // the command name (field 2) is in parentheses and may hold spaces
+    let rest = s.rsplit_once(')').map_or("", |r| r.1);
+    let f: Vec<f64> = rest
+        .split_whitespace()
+        .skip(11)
+        .take(2)
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    f.iter().sum::<f64>() / 100.0
+}
+
+struct Clock(Instant, f64);
 
 impl Clock {
     fn lap(&mut self, stage: &str, extra: &str) -> f64 {
         let s = self.0.elapsed().as_secs_f64();
+        let cpu = cpu_seconds();
         println!(
-            "{stage:<28} {s:>9.3} s   peak RSS {:>6} MiB   RSS {:>6} MiB   {extra}",
+            "{stage:<28} {s:>9.3} s   cpu {:>6.2} s   peak RSS {:>6} MiB   RSS {:>6} MiB   {extra}",
+            cpu - self.1,
             mib("VmHWM:"),
             mib("VmRSS:")
         );
         self.0 = Instant::now();
+        self.1 = cpu;
         s
     }
 }
@@ -62,7 +82,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         if consistent { "consistent" } else { "lumped" },
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
-    let mut c = Clock(Instant::now());
+    let mut c = Clock(Instant::now(), cpu_seconds());
     let net = pipedyn_netgen::generate(&p)?;
     c.lap("generate", &format!("{} bytes of TOML", net.toml.len()));
     let model = pipedyn_model::parse(&net.toml, "generated.toml").map_err(|e| e.render())?;
