@@ -112,7 +112,6 @@ pub fn run_with_progress(
         .collect();
     let with_code = options.code_check && model.code.is_some();
     let total = selected.len() as u64 + u64::from(with_code);
-    let mut analyses = Vec::with_capacity(selected.len());
     let mut timings = Vec::new();
     // nonlinear supports: one prepared model for every static case, and the dynamic
     // analyses about the support state of the first operating case
@@ -126,46 +125,114 @@ pub fn run_with_progress(
     let mut statics = StaticBatch::new(&selected, &code_cases);
     let mut dynamic: Option<Result<(pipedyn_fem::Structure, String), String>> = None;
     let memory_available = memory::available();
-    for (i, req) in selected.iter().enumerate() {
-        progress.begin(&format!("{} '{}'", kind_name(req), req.name()), total);
-        progress.advance(i as u64);
-        let batched = match (&nl, req) {
+    // The joint static solve is independent of the dynamic analyses: when both are asked
+    // for, it runs on a worker of the thread pool while they run here (it is mostly
+    // serial work — mesh, assembly, symbolic analysis, recovery — and so is much of theirs),
+    // and the static analyses take their results from it afterwards. The results are the
+    // same bits either way: no solve reads another's.
+    let overlap = nl.is_none()
+        && statics.batched()
+        && selected
+            .iter()
+            .any(|r| !matches!(r, AnalysisRequest::Static { .. }));
+    // per request: its outcome (None: a static analysis waiting for the joint solve) and
+    // its timing lines, in the order the sequential run gives them
+    let mut slots: Vec<Option<AnalysisOutcome>> = Vec::with_capacity(selected.len());
+    let mut lines: Vec<Vec<(String, f64)>> = Vec::with_capacity(selected.len());
+    let joint = std::sync::OnceLock::new();
+    let joint_cases = statics.load_cases.clone();
+    rayon::in_place_scope(|scope| {
+        if overlap {
+            scope.spawn(|_| {
+                let _ = joint.set(solve_joint(model, &joint_cases));
+            });
+        }
+        for (i, req) in selected.iter().enumerate() {
+            let mut timing = Vec::new();
+            if overlap && matches!(req, AnalysisRequest::Static { .. }) {
+                slots.push(None);
+                lines.push(timing);
+                continue;
+            }
+            progress.begin(&format!("{} '{}'", kind_name(req), req.name()), total);
+            progress.advance(i as u64);
+            let batched = match (&nl, req) {
+                (None, AnalysisRequest::Static { load_case, .. }) => {
+                    statics.result(model, load_case, &mut timing)
+                }
+                _ => None,
+            };
+            let started = Instant::now();
+            // a request that cannot fit is refused before it allocates (memory.rs)
+            let refused = memory::check(model, req, memory_available).err();
+            let result = match (batched, &mut nl, req) {
+                (Some(r), _, _) => r,
+                (None, _, _) if refused.is_some() => {
+                    Err(AnalysisFailure::new(refused.unwrap_or_default()))
+                }
+                (None, None, _) => run_one(model, req),
+                (None, Some(run), AnalysisRequest::Static { load_case, .. }) => run
+                    .installed(load_case)
+                    .map(|r| AnalysisResult::Static(r.result.clone()))
+                    .map_err(AnalysisFailure::new),
+                (None, Some(run), _) => {
+                    let d = dynamic.get_or_insert_with(|| nonlinear::dynamic_basis(model, run));
+                    match d {
+                        Ok((s, _)) => run_on(s, req),
+                        Err(e) => Err(AnalysisFailure::new(format!(
+                            "no support state for the dynamic analysis: {e}"
+                        ))),
+                    }
+                }
+            };
+            let seconds = started.elapsed().as_secs_f64();
+            timing.push((format!("analysis '{}'", req.name()), seconds));
+            slots.push(Some(AnalysisOutcome {
+                name: req.name().to_string(),
+                seconds,
+                result,
+            }));
+            lines.push(timing);
+            progress.end();
+        }
+    });
+    if let Some(solved) = joint.into_inner() {
+        statics.install(solved, true);
+    }
+    // the static analyses that waited for the joint solve (or solve alone if it failed)
+    let mut analyses = Vec::with_capacity(selected.len());
+    for ((i, req), (slot, mut timing)) in selected
+        .iter()
+        .enumerate()
+        .zip(slots.into_iter().zip(lines))
+    {
+        let outcome = match (slot, req) {
+            (Some(o), _) => o,
             (None, AnalysisRequest::Static { load_case, .. }) => {
-                statics.result(model, load_case, &mut timings)
-            }
-            _ => None,
-        };
-        let started = Instant::now();
-        // a request that cannot fit is refused before it allocates (memory.rs)
-        let refused = memory::check(model, req, memory_available).err();
-        let result = match (batched, &mut nl, req) {
-            (Some(r), _, _) => r,
-            (None, _, _) if refused.is_some() => {
-                Err(AnalysisFailure::new(refused.unwrap_or_default()))
-            }
-            (None, None, _) => run_one(model, req),
-            (None, Some(run), AnalysisRequest::Static { load_case, .. }) => run
-                .installed(load_case)
-                .map(|r| AnalysisResult::Static(r.result.clone()))
-                .map_err(AnalysisFailure::new),
-            (None, Some(run), _) => {
-                let d = dynamic.get_or_insert_with(|| nonlinear::dynamic_basis(model, run));
-                match d {
-                    Ok((s, _)) => run_on(s, req),
-                    Err(e) => Err(AnalysisFailure::new(format!(
-                        "no support state for the dynamic analysis: {e}"
-                    ))),
+                progress.begin(&format!("{} '{}'", kind_name(req), req.name()), total);
+                progress.advance(i as u64);
+                let batched = statics.result(model, load_case, &mut timing);
+                let started = Instant::now();
+                let result = match batched {
+                    Some(r) => r,
+                    None => match memory::check(model, req, memory_available) {
+                        Ok(()) => run_one(model, req),
+                        Err(e) => Err(AnalysisFailure::new(e)),
+                    },
+                };
+                let seconds = started.elapsed().as_secs_f64();
+                timing.push((format!("analysis '{}'", req.name()), seconds));
+                progress.end();
+                AnalysisOutcome {
+                    name: req.name().to_string(),
+                    seconds,
+                    result,
                 }
             }
+            (None, _) => unreachable!("only static analyses wait for the joint solve"),
         };
-        let seconds = started.elapsed().as_secs_f64();
-        timings.push((format!("analysis '{}'", req.name()), seconds));
-        analyses.push(AnalysisOutcome {
-            name: req.name().to_string(),
-            seconds,
-            result,
-        });
-        progress.end();
+        timings.extend(timing);
+        analyses.push(outcome);
     }
     // resonance screening of the declared excitations against every modal analysis' modes
     let screening = if model.excitations.is_empty() {
@@ -273,7 +340,10 @@ pub fn dynamic_system(
 /// matrix solves it.
 struct StaticBatch {
     load_cases: Vec<String>,
-    solved: Option<Option<Vec<statics::StaticCaseResult>>>,
+    solved: Option<Option<StaticCases>>,
+    /// the joint solve's wall time, and whether it ran alongside the dynamic analyses,
+    /// until its timing line is reported
+    seconds: Option<(f64, bool)>,
 }
 
 impl StaticBatch {
@@ -296,6 +366,7 @@ impl StaticBatch {
         StaticBatch {
             load_cases,
             solved: None,
+            seconds: None,
         }
     }
 
@@ -307,34 +378,66 @@ impl StaticBatch {
         }
     }
 
-    /// The solved case, or `None` to solve the analysis alone.
+    /// Whether the static analyses are solved jointly (two load cases or more).
+    fn batched(&self) -> bool {
+        self.load_cases.len() >= 2
+    }
+
+    /// The joint solve ([`solve_joint`]), made `alongside` the dynamic analyses or not; its
+    /// timing line goes to the first static analysis that takes a result.
+    fn install(&mut self, (solved, seconds): (Option<StaticCases>, f64), alongside: bool) {
+        self.solved = Some(solved);
+        self.seconds = Some((seconds, alongside));
+    }
+
+    fn timing_line(&self, (seconds, alongside): (f64, bool)) -> (String, f64) {
+        (
+            format!(
+                "static load cases {} (one assembly and factorisation{})",
+                self.load_cases.join(", "),
+                if alongside {
+                    ", alongside the dynamic analyses"
+                } else {
+                    ""
+                }
+            ),
+            seconds,
+        )
+    }
+
+    /// The solved case, or `None` to solve the analysis alone. The joint solve is made at
+    /// the first call unless it was installed; its timing line is pushed to `timings` then.
     fn result(
         &mut self,
         model: &Model,
         load_case: &str,
         timings: &mut Vec<(String, f64)>,
     ) -> Option<Result<AnalysisResult, AnalysisFailure>> {
-        if self.load_cases.len() < 2 {
+        if !self.batched() {
             return None;
         }
-        let solved = self.solved.get_or_insert_with(|| {
-            let started = Instant::now();
-            let names: Vec<&str> = self.load_cases.iter().map(String::as_str).collect();
-            let r = statics::solve(&model.structure, &names).ok();
-            timings.push((
-                format!(
-                    "static load cases {} (one assembly and factorisation)",
-                    self.load_cases.join(", ")
-                ),
-                started.elapsed().as_secs_f64(),
-            ));
-            r
-        });
+        if self.solved.is_none() {
+            let joint = solve_joint(model, &self.load_cases);
+            self.install(joint, false);
+        }
+        if let Some(t) = self.seconds.take() {
+            timings.push(self.timing_line(t));
+        }
         let i = self.load_cases.iter().position(|c| c == load_case)?;
-        let r = solved.as_ref()?.get(i)?;
+        let r = self.solved.as_ref()?.as_ref()?.get(i)?;
         Some(Ok(AnalysisResult::Static(r.clone())))
     }
 }
+
+/// The joint solve of a [`StaticBatch`]'s load cases and its wall time (`None`: it failed).
+fn solve_joint(model: &Model, load_cases: &[String]) -> (Option<StaticCases>, f64) {
+    let started = Instant::now();
+    let names: Vec<&str> = load_cases.iter().map(String::as_str).collect();
+    let r = statics::solve(&model.structure, &names).ok();
+    (r, started.elapsed().as_secs_f64())
+}
+
+type StaticCases = Vec<statics::StaticCaseResult>;
 
 /// One analysis request, solved.
 pub fn run_one(model: &Model, req: &AnalysisRequest) -> Result<AnalysisResult, AnalysisFailure> {
