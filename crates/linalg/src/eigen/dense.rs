@@ -104,7 +104,7 @@ pub(crate) fn all_finite_modes(
     // measured λ_max/λ_1 ≈ 1e9 and a residual of 3e-4 on mode 1 before this restriction).
     // The refined pairs replace the first columns; the rest keep λ = σ + 1/θ.
     let refine = refine.min(lambda.len());
-    let r = rayleigh_ritz(k, m, vectors.subcols(0, refine));
+    let r = rayleigh_ritz(k, m, vectors.subcols(0, refine).to_owned());
     let nr = r.vectors.ncols();
     vectors.subcols_mut(0, nr).copy_from(&r.vectors);
     let mut values = r.values;

@@ -7,7 +7,7 @@ use faer::{Mat, MatRef};
 use super::krylov_schur::{krylov_schur, KsParams};
 use super::op::ShiftInvert;
 use super::reduced::MassReduction;
-use super::rr::{max_relative_residual, orthogonality_error, rayleigh_ritz};
+use super::rr::{orthogonality_error, rayleigh_ritz, relative_residuals, worst, Ritz};
 use super::{dense, EigenError, EigenRequest, EigenSolution, EigenStats, SturmCheck};
 use crate::{Ldlt, SymSparse, SymbolicCholesky};
 
@@ -223,7 +223,8 @@ pub fn solve(
     } else {
         None
     };
-    let (values, vectors, mut check) = match dense_result {
+    // the true residual of each pair, when the Rayleigh–Ritz steps that gave them formed it
+    let (values, vectors, residuals, mut check) = match dense_result {
         Some((vals, vecs)) => {
             ctx.stats.dense = true;
             let (check, _) = verify_lowest(&mut ctx, &vals, n_total.min(vals.len()), None)?;
@@ -234,15 +235,19 @@ pub fn solve(
                     shift: check.shift,
                 });
             }
-            (vals, vecs, check)
+            (vals, vecs, None, check)
         }
-        None => super::slicing::sliced(&mut ctx, sigma0, factor0, n_total)?,
+        None => {
+            let (r, check) = super::slicing::sliced(&mut ctx, sigma0, factor0, n_total)?;
+            (r.values, r.vectors, Some(r.residuals), check)
+        }
     };
     // keep the lowest n_total
     let keep = n_total.min(values.len());
     let values: Vec<f64> = values[..keep].to_vec();
     let mut x = vectors;
     x.truncate(n, keep);
+
     if let Some((c, count)) = cut {
         if count >= n_min {
             let found = values.iter().filter(|&&l| l < c).count();
@@ -261,7 +266,10 @@ pub fn solve(
             }
         }
     }
-    let (res, worst) = max_relative_residual(k, m_prod, &values, x.as_ref());
+    let (res, worst) = match residuals {
+        Some(r) => worst(&r[..keep]),
+        None => worst(&relative_residuals(k, m_prod, &values, x.as_ref(), None)),
+    };
     ctx.stats.max_relative_residual = res;
     ctx.stats.max_orthogonality_error = orthogonality_check(m_prod, x.as_ref());
     if res.is_nan() || res > RESIDUAL_LIMIT {
@@ -368,14 +376,14 @@ fn ks_params(ctx: &Ctx<'_>, nwant: usize, available: usize, seed: u64) -> KsPara
 }
 
 /// One Lanczos run at the operator's shift (deflating `locked`), followed by Rayleigh–Ritz on
-/// `[locked, new]`. Returns ascending λ and vectors.
+/// `[locked, new]`. Returns ascending λ, the vectors and their true relative residuals.
 pub(super) fn run_shift(
     ctx: &mut Ctx<'_>,
     op: &mut ShiftInvert<'_>,
     locked: MatRef<'_, f64>,
     nwant: usize,
     seed: u64,
-) -> Result<(Vec<f64>, Mat<f64>), EigenError> {
+) -> Result<Ritz, EigenError> {
     let available = ctx.m_prod.diagonal().iter().filter(|&&d| d > 0.0).count();
     let nwant = nwant.min(available.saturating_sub(locked.ncols()));
     let params = ks_params(ctx, nwant, available.saturating_sub(locked.ncols()), seed);
@@ -403,8 +411,7 @@ pub(super) fn run_shift(
     ctx.stats.solves += op.solves - solves0;
     let (x, restarts) = x?;
     ctx.stats.restarts += restarts;
-    let r = rayleigh_ritz(ctx.k, ctx.m_prod, x.as_ref());
-    Ok((r.values, r.vectors))
+    Ok(rayleigh_ritz(ctx.k, ctx.m_prod, x))
 }
 
 pub(super) fn extra(ctx: &Ctx<'_>) -> usize {
@@ -418,7 +425,7 @@ pub(super) fn lowest_verified(
     sigma0: f64,
     factor0: Option<Ldlt>,
     ntarget: usize,
-) -> Result<(Vec<f64>, Mat<f64>, SturmCheck), EigenError> {
+) -> Result<(Ritz, SturmCheck), EigenError> {
     let factor = match factor0 {
         Some(f) => f,
         None => ctx.factor(sigma0)?,
@@ -427,7 +434,7 @@ pub(super) fn lowest_verified(
     ctx.stats.shifts += 1;
     let n = ctx.k.n();
     let nwant = ntarget + extra(ctx);
-    let (mut vals, mut vecs) = run_shift(
+    let mut r = run_shift(
         ctx,
         &mut op,
         Mat::<f64>::zeros(n, 0).as_ref(),
@@ -435,9 +442,9 @@ pub(super) fn lowest_verified(
         ctx.req.seed,
     )?;
     for attempt in 0..3 {
-        let (check, _) = verify_lowest(ctx, &vals, ntarget.min(vals.len()), None)?;
-        if check.passed && vals.len() >= ntarget {
-            return Ok((vals, vecs, check));
+        let (check, _) = verify_lowest(ctx, &r.values, ntarget.min(r.values.len()), None)?;
+        if check.passed && r.values.len() >= ntarget {
+            return Ok((r, check));
         }
         if attempt == 2 || check.found_below > check.expected_below {
             return Err(EigenError::MissedModes {
@@ -451,9 +458,7 @@ pub(super) fn lowest_verified(
             .saturating_sub(check.found_below)
             .max(1);
         let seed = ctx.req.seed.wrapping_add(7919 * (attempt as u64 + 1));
-        let (v2, x2) = run_shift(ctx, &mut op, vecs.as_ref(), missing + extra(ctx), seed)?;
-        vals = v2;
-        vecs = x2;
+        r = run_shift(ctx, &mut op, r.vectors.as_ref(), missing + extra(ctx), seed)?;
     }
     unreachable!("loop returns on its last attempt")
 }

@@ -361,7 +361,7 @@ mod tests {
             seed: 3,
         };
         let r = krylov_schur(&mut op, locked.as_ref(), &p).unwrap();
-        let ritz = crate::eigen::rr::rayleigh_ritz(&k, &m, r.vectors.as_ref());
+        let ritz = crate::eigen::rr::rayleigh_ritz(&k, &m, r.vectors);
         for (c, &l) in ritz.values.iter().enumerate() {
             let exact = lam(c + 6);
             assert!((l - exact).abs() < 1e-9 * exact, "{c}: {l} vs {exact}");

@@ -278,14 +278,39 @@ pub(crate) fn gram(a: &SymSparse, x: MatRef<'_, f64>) -> Mat<f64> {
         let w = GRAM_CHUNK.min(p - c0);
         let mut axc = ax.as_mut().subcols_mut(0, w);
         a.mul_mat(x.subcols(c0, w), axc.as_mut());
-        tall::tn(
-            g.as_mut().submatrix_mut(c0, c0, p - c0, w),
-            x.subcols(c0, p - c0),
-            axc.as_ref(),
-        );
+        gram_columns(g.as_mut(), x, c0, axc.as_ref());
         c0 += w;
     }
-    // the strict upper part of the diagonal blocks is computed; mirror the rest
+    mirror_gram(g)
+}
+
+/// [`gram`] with `A X` given (`ax`, n × p): the same products, so the same bits.
+pub(crate) fn gram_of(x: MatRef<'_, f64>, ax: MatRef<'_, f64>) -> Mat<f64> {
+    let p = x.ncols();
+    let mut g = Mat::<f64>::zeros(p, p);
+    let mut c0 = 0;
+    while c0 < p {
+        let w = GRAM_CHUNK.min(p - c0);
+        gram_columns(g.as_mut(), x, c0, ax.subcols(c0, w));
+        c0 += w;
+    }
+    mirror_gram(g)
+}
+
+/// Columns `c0..c0 + w` of the Gram matrix on and below the diagonal block, from
+/// `axc = A X[:, c0..c0 + w]`.
+fn gram_columns(mut g: MatMut<'_, f64>, x: MatRef<'_, f64>, c0: usize, axc: MatRef<'_, f64>) {
+    let (p, w) = (x.ncols(), axc.ncols());
+    tall::tn(
+        g.as_mut().submatrix_mut(c0, c0, p - c0, w),
+        x.subcols(c0, p - c0),
+        axc,
+    );
+}
+
+/// The strict upper part of the diagonal blocks is computed; mirror the rest.
+fn mirror_gram(mut g: Mat<f64>) -> Mat<f64> {
+    let p = g.nrows();
     for j in 0..p {
         for i in 0..j {
             if (i / GRAM_CHUNK) < (j / GRAM_CHUNK) {

@@ -5,27 +5,34 @@ use faer::Mat;
 
 use super::driver::{extra, lowest_verified, run_shift, Ctx, CLUSTER_RTOL};
 use super::op::ShiftInvert;
+use super::rr::Ritz;
 use super::{EigenError, SturmCheck};
 use crate::Ldlt;
 
-/// Lowest `n_total` modes: one shift if `n_total` is small, otherwise spectrum slicing.
+/// Lowest `n_total` modes: one shift if `n_total` is small, otherwise spectrum slicing. The
+/// pairs come with the true residuals their Rayleigh–Ritz steps gave them (the merged
+/// vectors are copies of the slices').
 pub(super) fn sliced(
     ctx: &mut Ctx<'_>,
     sigma0: f64,
     factor0: Option<Ldlt>,
     n_total: usize,
-) -> Result<(Vec<f64>, Mat<f64>, SturmCheck), EigenError> {
+) -> Result<(Ritz, SturmCheck), EigenError> {
     let chunk = ctx.req.slice_modes.unwrap_or(60).max(1);
     let first = if n_total <= 2 * chunk { n_total } else { chunk };
-    let (vals, mut vecs, check) = lowest_verified(ctx, sigma0, factor0, first)?;
+    let (mut r, check) = lowest_verified(ctx, sigma0, factor0, first)?;
     // keep what is proven: below the Sturm shift
     let proven = check.found_below;
     if proven >= n_total {
-        vecs.truncate(vecs.nrows(), proven);
-        return Ok((vals[..proven].to_vec(), vecs, check));
+        r.vectors.truncate(r.vectors.nrows(), proven);
+        r.values.truncate(proven);
+        r.residuals.truncate(proven);
+        return Ok((r, check));
     }
-    let mut values: Vec<f64> = vals[..proven].to_vec();
-    let mut blocks: Vec<Mat<f64>> = vec![vecs.as_ref().subcols(0, proven).to_owned()];
+    let mut values: Vec<f64> = r.values[..proven].to_vec();
+    let mut residuals: Vec<f64> = r.residuals[..proven].to_vec();
+    let mut blocks: Vec<Mat<f64>> = vec![r.vectors.as_ref().subcols(0, proven).to_owned()];
+    drop(r);
     let mut boundary = check.shift;
     let mut last_check = check;
     let mut width_per_mode = spacing(&values, ctx.lambda_scale);
@@ -42,7 +49,11 @@ pub(super) fn sliced(
                 .req
                 .seed
                 .wrapping_add(104_729 * (values.len() as u64 + attempt));
-            let (sv, sx) = run_shift(
+            let Ritz {
+                values: sv,
+                vectors: sx,
+                residuals: sr,
+            } = run_shift(
                 ctx,
                 &mut op,
                 Mat::<f64>::zeros(n, 0).as_ref(),
@@ -83,6 +94,7 @@ pub(super) fn sliced(
             let width = nb - boundary;
             for &i in &take {
                 values.push(sv[i]);
+                residuals.push(sr[i]);
             }
             blocks.push(Mat::<f64>::from_fn(sx.nrows(), take.len(), |r, c| {
                 sx[(r, take[c])]
@@ -110,7 +122,14 @@ pub(super) fn sliced(
         x.as_mut().subcols_mut(c0, b.ncols()).copy_from(b.as_ref());
         c0 += b.ncols();
     }
-    Ok((values, x, last_check))
+    Ok((
+        Ritz {
+            values,
+            vectors: x,
+            residuals,
+        },
+        last_check,
+    ))
 }
 
 /// Mean eigenvalue spacing of a verified set (for placing the next slice).
