@@ -328,6 +328,9 @@ pub fn user_words(model: &pipedyn_model::Model, source: &str) -> Vec<String> {
 /// number. Every whitespace-separated piece of `user` that holds such a token is blanked
 /// (same byte length, so line numbers stay) wherever it appears before the scan.
 pub fn check_text_masked(name: &str, text: &str, user: &[String]) -> Result<(), String> {
+    if !has_token(text) {
+        return Ok(());
+    }
     let pieces: Vec<&str> = user
         .iter()
         .flat_map(|u| u.split_whitespace())
@@ -347,10 +350,28 @@ pub fn check_text_masked(name: &str, text: &str, user: &[String]) -> Result<(), 
 /// (`"f32":"<base64>"`, `html::pack`) are binary, so their text (`…/inf+…` is base64) is
 /// blanked before the scan; their numbers were checked as f64 by [`Finite`] and are
 /// finite by construction in `pack::rows`.
+///
+/// The page is first scanned in place, the packed tables skipped: only if a stand-alone
+/// token is found there is the blanked copy made, for the message and the user's words.
 pub fn check_html(name: &str, text: &str, user: &[String]) -> Result<(), String> {
     const KEY: &str = "\"f32\":\"";
     if !text.contains(KEY) {
         return check_text_masked(name, text, user);
+    }
+    let mut clean = true;
+    let mut rest = text;
+    while clean {
+        let Some(k) = rest.find(KEY) else {
+            clean = !has_token(rest);
+            break;
+        };
+        let start = k + KEY.len();
+        clean = !has_token(&rest[..start]);
+        let len = rest[start..].find('"').unwrap_or(rest.len() - start);
+        rest = &rest[start + len..];
+    }
+    if clean {
+        return Ok(());
     }
     let mut masked = String::with_capacity(text.len());
     let mut rest = text;
@@ -363,6 +384,13 @@ pub fn check_html(name: &str, text: &str, user: &[String]) -> Result<(), String>
     }
     masked.push_str(rest);
     check_text_masked(name, &masked, user)
+}
+
+/// Whether `text` holds a stand-alone `NaN` or `inf` token ([`check_text`]'s test without
+/// its message). The substring test first: `str::contains` is vectorised for short needles,
+/// and most texts hold neither.
+fn has_token(text: &str) -> bool {
+    (text.contains("NaN") || text.contains("inf")) && check_text("", text).is_err()
 }
 
 /// The first stand-alone `NaN`, `inf` or `-inf` token of a text file, with its line:

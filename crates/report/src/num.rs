@@ -27,6 +27,15 @@ pub fn push_exp(out: &mut Vec<u8>, x: f64) {
     }
     let mut buf = zmij::Buffer::new();
     let s = buf.format_finite(x).as_bytes();
+    // zmij's scientific layout (exponents outside -5..=15) is `{:e}`'s but for the sign of
+    // a positive exponent: `1.25e+20` for `1.25e20`; the mantissa is the shortest digits
+    // without trailing zeros in both
+    if let Some(k) = s.iter().rposition(|&c| c == b'e') {
+        out.extend_from_slice(&s[..=k]);
+        let exp = &s[k + 1..];
+        out.extend_from_slice(exp.strip_prefix(b"+").unwrap_or(exp));
+        return;
+    }
     let (neg, s) = match s.split_first() {
         Some((b'-', rest)) => (true, rest),
         _ => (false, s),
