@@ -2,9 +2,11 @@
 //!
 //! The analysis pipeline as a library: a validated [`Model`] in, a typed [`Outcome`] out.
 //! [`run`] maps each of the model's analysis requests onto the analysis crate's parameters
-//! (once, here: [`mapping`]), solves them in the model's order, runs the code check on
-//! their force sets, and collects every solve's own check. It is pure — no file I/O, no
-//! printing — and deterministic; progress goes to a [`Progress`] receiver.
+//! (once, here: [`mapping`]), solves them in the model's order — the linear static cases in
+//! one joint solve, on a worker thread alongside the dynamic analyses when there are both —
+//! runs the code check on their force sets, and collects every solve's own check. It is
+//! pure — no file I/O, no printing — and deterministic (no result depends on the threads);
+//! progress goes to a [`Progress`] receiver.
 //!
 //! Clients: the CLI (`pipedyn run`: arguments, then `run`, then the writers of
 //! `pipedyn-report`), the Python package, and anything that re-runs a model in memory.
