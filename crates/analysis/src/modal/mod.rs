@@ -178,31 +178,59 @@ pub fn solve_on(
     let directions = [0, 1, 2].map(|k| influence_vector(d, pipedyn_fem::Axis::ALL[k].unit()));
     let total_mass: [f64; 3] = std::array::from_fn(|k| directions[k].total_mass);
     let participating_mass: [f64; 3] = std::array::from_fn(|k| directions[k].free_mass);
+    // each mode on its own (on the cores: at 578k DOF the 50 shapes' signs, participation
+    // factors and node expansions took 0.37 s on one), then the cumulative sums in order
+    struct Shaped {
+        phi: Vec<f64>,
+        gamma: [f64; 3],
+        deck: Vec<[f64; 6]>,
+        dominant: (u32, Dof),
+    }
+    let n_deck = d.system.mesh.n_deck_nodes;
+    let held = vec![0.0; d.system.dofs.n_held()];
+    let shaped: Vec<Shaped> = {
+        use rayon::prelude::*;
+        sol.vectors
+            .into_par_iter()
+            .map(|mut phi| {
+                // deterministic sign: largest component positive
+                let big = phi
+                    .iter()
+                    .fold(0.0_f64, |a, &v| if v.abs() > a.abs() { v } else { a });
+                if big < 0.0 {
+                    phi.iter_mut().for_each(|v| *v = -*v);
+                }
+                let gamma: [f64; 3] = std::array::from_fn(|k| dot(&phi, &directions[k].free_load));
+                let mut node_shape = d.system.dofs.expand(&phi, &held);
+                node_shape.truncate(n_deck);
+                node_shape.shrink_to_fit();
+                let dominant = dominant_translation(s, &node_shape);
+                Shaped {
+                    phi,
+                    gamma,
+                    deck: node_shape,
+                    dominant,
+                }
+            })
+            .collect()
+    };
     let mut cumulative = [0.0; 3];
-    let mut modes = Vec::with_capacity(sol.values.len());
-    let mut shapes = Vec::with_capacity(sol.values.len());
-    let mut free_shapes = Vec::with_capacity(sol.values.len());
-    for (i, (&lambda, phi)) in sol.values.iter().zip(&sol.vectors).enumerate() {
-        let mut phi = phi.clone();
-        // deterministic sign: largest component positive
-        let big = phi
-            .iter()
-            .fold(0.0_f64, |a, &v| if v.abs() > a.abs() { v } else { a });
-        if big < 0.0 {
-            phi.iter_mut().for_each(|v| *v = -*v);
-        }
+    let mut modes = Vec::with_capacity(shaped.len());
+    let mut shapes = Vec::with_capacity(shaped.len());
+    let mut free_shapes = Vec::with_capacity(shaped.len());
+    for (i, (&lambda, m)) in sol.values.iter().zip(shaped).enumerate() {
+        let Shaped {
+            phi,
+            gamma,
+            deck,
+            dominant,
+        } = m;
         let omega = lambda.max(0.0).sqrt();
         let f = omega / (2.0 * std::f64::consts::PI);
-        let gamma: [f64; 3] = std::array::from_fn(|k| dot(&phi, &directions[k].free_load));
         let eff = gamma.map(|g| g * g);
         for k in 0..3 {
             cumulative[k] += eff[k];
         }
-        let node_shape = d
-            .system
-            .dofs
-            .expand(&phi, &vec![0.0; d.system.dofs.n_held()]);
-        let dominant = dominant_translation(s, &node_shape[..d.system.mesh.n_deck_nodes]);
         modes.push(Mode {
             number: i + 1,
             frequency_hz: f,
@@ -220,7 +248,7 @@ pub fn solve_on(
             dominant,
             rigid_body: f < RIGID_BODY_HZ,
         });
-        shapes.push(node_shape[..d.system.mesh.n_deck_nodes].to_vec());
+        shapes.push(deck);
         free_shapes.push(phi);
     }
     if modes.iter().any(|m| !m.period_s.is_finite()) {
