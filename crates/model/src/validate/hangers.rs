@@ -4,7 +4,6 @@
 //! selection rule is in `crate::hangers`; the design runs in `pipedyn_engine::hangers`.
 
 use super::ctx::Ctx;
-use super::lower::axis_at;
 use crate::error::{ErrorKind, ModelError};
 use crate::hangers::{Catalogue, ConstantSize, Hanger, HangerSettings, HangerSpec, SpringSize};
 use crate::piping::{LoadCasePiping, Vertical};
@@ -53,11 +52,13 @@ pub fn refuse_hanger_keys(ctx: &Ctx, r: &RawSupport, kind: &str) -> Result<(), M
 
 /// A `type = "hanger"` support: its FE support (vertical, rate or 0, locked in hydrotest)
 /// and the hanger as given.
+/// `axis`: the pipe axis at the node ([`super::lower::axes`]).
 pub fn lower(
     ctx: &Ctx,
     r: &RawSupport,
     st: &Structure,
     node: NodeIx,
+    axis: Option<[f64; 3]>,
     vertical: Vertical,
     span: std::ops::Range<usize>,
 ) -> Result<(Support, Hanger), ModelError> {
@@ -97,7 +98,7 @@ pub fn lower(
             "a hanger cannot be a snubber".into(),
         ));
     }
-    if axis_at(st, node).is_none() {
+    if axis.is_none() {
         return Err(bad(
             ctx,
             r.node.span(),

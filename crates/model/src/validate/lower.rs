@@ -458,43 +458,85 @@ fn check_derived(
     Ok(())
 }
 
-/// Unit direction of the pipe axis at node `n`: from the first element attached to it
-/// (the chord direction of a straight or rigid element; the arc tangent for a bend).
-pub fn axis_at(st: &Structure, n: NodeIx) -> Option<[f64; 3]> {
+/// Unit direction of the pipe axis at every node: from the first element attached to it that
+/// gives one (the chord direction of a straight or rigid element; the arc tangent for a
+/// bend), in one pass over the elements (a scan of the elements per support was quadratic
+/// in the model's size).
+pub fn axes(st: &Structure) -> Vec<Option<[f64; 3]>> {
+    let mut out = vec![None; st.nodes.len()];
     for e in &st.elements {
-        let [a, c] = e.nodes();
-        if a != n && c != n {
-            continue;
-        }
-        let pa = st.nodes[a.0].pos;
-        let pc = st.nodes[c.0].pos;
-        match &e.kind {
-            ElementKind::Bend { center, .. } => {
-                let ra = sub(pa, *center);
-                let rc = sub(pc, *center);
-                let normal = super::ctx::cross(ra, rc);
-                let r = if n == a { ra } else { rc };
-                let t = super::ctx::cross(normal, r);
-                let l = norm(t);
-                if l > 0.0 {
-                    return Some(super::ctx::scale(t, 1.0 / l));
-                }
-            }
-            ElementKind::Spring { .. } => continue,
-            // a bellows' axis is its chord (below), as a straight element's
-            _ => {
-                let d = sub(pc, pa);
-                let l = norm(d);
-                if l > 0.0 {
-                    return Some(super::ctx::scale(d, 1.0 / l));
-                }
+        for n in e.nodes() {
+            if out[n.0].is_none() {
+                out[n.0] = element_axis(st, e, n);
             }
         }
     }
-    None
+    out
+}
+
+/// The pipe axis at node `n` given by element `e`, if `e` is attached to `n` and gives one
+/// (not a spring, not of zero length).
+fn element_axis(st: &Structure, e: &Element, n: NodeIx) -> Option<[f64; 3]> {
+    let [a, c] = e.nodes();
+    if a != n && c != n {
+        return None;
+    }
+    let pa = st.nodes[a.0].pos;
+    let pc = st.nodes[c.0].pos;
+    let t = match &e.kind {
+        ElementKind::Bend { center, .. } => {
+            let ra = sub(pa, *center);
+            let rc = sub(pc, *center);
+            let normal = super::ctx::cross(ra, rc);
+            let r = if n == a { ra } else { rc };
+            super::ctx::cross(normal, r)
+        }
+        ElementKind::Spring { .. } => return None,
+        // a bellows' axis is its chord, as a straight element's
+        _ => sub(pc, pa),
+    };
+    let l = norm(t);
+    (l > 0.0).then(|| super::ctx::scale(t, 1.0 / l))
 }
 
 /// True when `a` and `b` are parallel unit vectors (either sense).
 pub fn parallel(a: [f64; 3], b: [f64; 3]) -> bool {
     dot(a, b).abs() > 1.0 - 1e-9
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`axes`] equals the scan it replaced: for each node, the elements in order, the first
+    /// attached one that gives an axis. On the bundled models with bends, springs (skewed
+    /// supports to a node), rigid elements, bellows and reducers; exact equality (the same
+    /// arithmetic on the same element).
+    #[test]
+    fn axes_equal_the_scan_of_the_elements_per_node() {
+        for name in [
+            "us_branch.toml",
+            "hot_line_loop.toml",
+            "pump_discharge.toml",
+        ] {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../examples")
+                .join(name);
+            let src = std::fs::read_to_string(&path).expect("example");
+            let m = crate::parse(&src, name).expect("valid");
+            let st = &m.structure;
+            let all = axes(st);
+            assert_eq!(all.len(), st.nodes.len());
+            let mut found = 0;
+            for (i, a) in all.iter().enumerate() {
+                let scan = st
+                    .elements
+                    .iter()
+                    .find_map(|e| element_axis(st, e, NodeIx(i)));
+                assert_eq!(*a, scan, "{name}: node {}", st.nodes[i].label);
+                found += usize::from(a.is_some());
+            }
+            assert!(found > 0, "{name}");
+        }
+    }
 }

@@ -15,7 +15,7 @@
 
 use super::ctx::{cross, norm, scale, Ctx};
 use super::hangers;
-use super::lower::{axis_at, parallel};
+use super::lower::{axes, parallel};
 use super::support_behaviour;
 use crate::error::{ErrorKind, ModelError};
 use crate::hangers::Hanger;
@@ -77,6 +77,8 @@ pub fn supports(
     hangers: &mut Vec<(Hanger, usize)>,
 ) -> Result<Vec<SupportPiping>, ModelError> {
     let mut out = Vec::new();
+    // the pipe axis at every node, once (the elements do not change here)
+    let axes = axes(st);
     for (source, s) in raw.support.iter().enumerate() {
         let r = s.get_ref();
         let node = node_of(
@@ -87,7 +89,8 @@ pub fn supports(
         )?;
         let label = *r.node.get_ref();
         if r.kind.get_ref() == "hanger" {
-            let (support, hanger) = hangers::lower(ctx, r, st, node, vertical, s.span())?;
+            let axis = axes[node.0];
+            let (support, hanger) = hangers::lower(ctx, r, st, node, axis, vertical, s.span())?;
             out.push(SupportPiping {
                 node: label,
                 kind: SupportType::Hanger,
@@ -101,7 +104,7 @@ pub fn supports(
         }
         hangers::refuse_hanger_keys(ctx, r, r.kind.get_ref())?;
         let behaviour = support_behaviour::behaviour(ctx, r, label)?;
-        let (ty, mut list, signs) = support_kinds(ctx, r, st, node, vertical, label)?;
+        let (ty, mut list, signs) = support_kinds(ctx, r, axes[node.0], vertical, label)?;
         let mut fe_nonlinear = Vec::new();
         if let Some(b) = &behaviour {
             let push = match (b.one_way, ty) {
@@ -142,11 +145,11 @@ pub fn supports(
     Ok(out)
 }
 
+/// `axis`: the pipe axis at the node ([`super::lower::axes`]).
 fn support_kinds(
     ctx: &Ctx,
     r: &RawSupport,
-    st: &Structure,
-    node: NodeIx,
+    axis: Option<[f64; 3]>,
     vertical: Vertical,
     label: u32,
 ) -> Result<(SupportType, Vec<SupportKind>, [i8; 3]), ModelError> {
@@ -197,7 +200,7 @@ fn support_kinds(
     }
     let up = vertical.up();
     let axis = || {
-        axis_at(st, node).ok_or_else(|| {
+        axis.ok_or_else(|| {
             bad(
                 r.node.span(),
                 "no pipe element is attached to the node".to_string(),
