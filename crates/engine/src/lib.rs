@@ -139,10 +139,57 @@ pub fn run_with_progress(
         && selected
             .iter()
             .any(|r| !matches!(r, AnalysisRequest::Static { .. }));
+    // One request, solved: its outcome and timing lines. A linear static analysis takes its
+    // result from the joint solve (made at the first one, unless installed).
+    let mut run_request = |i: usize,
+                           req: &AnalysisRequest,
+                           statics: &mut StaticBatch,
+                           timing: &mut Timings|
+     -> AnalysisOutcome {
+        progress.begin(&format!("{} '{}'", kind_name(req), req.name()), total);
+        progress.advance(i as u64);
+        let batched = match (&nl, req) {
+            (None, AnalysisRequest::Static { load_case, .. }) => {
+                statics.result(model, load_case, timing)
+            }
+            _ => None,
+        };
+        let started = Instant::now();
+        // a request that cannot fit is refused before it allocates (memory.rs)
+        let refused = memory::check(model, req, memory_available).err();
+        let result = match (batched, &mut nl, req) {
+            (Some(r), _, _) => r,
+            (None, _, _) if refused.is_some() => {
+                Err(AnalysisFailure::new(refused.unwrap_or_default()))
+            }
+            (None, None, _) => run_one(model, req),
+            (None, Some(run), AnalysisRequest::Static { load_case, .. }) => run
+                .installed(load_case)
+                .map(|r| AnalysisResult::Static(r.result.clone()))
+                .map_err(AnalysisFailure::new),
+            (None, Some(run), _) => {
+                let d = dynamic.get_or_insert_with(|| nonlinear::dynamic_basis(model, run));
+                match d {
+                    Ok((s, _)) => run_on(s, req),
+                    Err(e) => Err(AnalysisFailure::new(format!(
+                        "no support state for the dynamic analysis: {e}"
+                    ))),
+                }
+            }
+        };
+        let seconds = started.elapsed().as_secs_f64();
+        timing.push((format!("analysis '{}'", req.name()), seconds));
+        progress.end();
+        AnalysisOutcome {
+            name: req.name().to_string(),
+            seconds,
+            result,
+        }
+    };
+    let deferred = |req: &AnalysisRequest| overlap && matches!(req, AnalysisRequest::Static { .. });
     // per request: its outcome (None: a static analysis waiting for the joint solve) and
     // its timing lines, in the order the sequential run gives them
-    let mut slots: Vec<Option<AnalysisOutcome>> = Vec::with_capacity(selected.len());
-    let mut lines: Vec<Vec<(String, f64)>> = Vec::with_capacity(selected.len());
+    let mut slots: Vec<(Option<AnalysisOutcome>, Timings)> = Vec::with_capacity(selected.len());
     let joint = std::sync::OnceLock::new();
     let joint_cases = statics.load_cases.clone();
     rayon::in_place_scope(|scope| {
@@ -153,51 +200,8 @@ pub fn run_with_progress(
         }
         for (i, req) in selected.iter().enumerate() {
             let mut timing = Vec::new();
-            if overlap && matches!(req, AnalysisRequest::Static { .. }) {
-                slots.push(None);
-                lines.push(timing);
-                continue;
-            }
-            progress.begin(&format!("{} '{}'", kind_name(req), req.name()), total);
-            progress.advance(i as u64);
-            let batched = match (&nl, req) {
-                (None, AnalysisRequest::Static { load_case, .. }) => {
-                    statics.result(model, load_case, &mut timing)
-                }
-                _ => None,
-            };
-            let started = Instant::now();
-            // a request that cannot fit is refused before it allocates (memory.rs)
-            let refused = memory::check(model, req, memory_available).err();
-            let result = match (batched, &mut nl, req) {
-                (Some(r), _, _) => r,
-                (None, _, _) if refused.is_some() => {
-                    Err(AnalysisFailure::new(refused.unwrap_or_default()))
-                }
-                (None, None, _) => run_one(model, req),
-                (None, Some(run), AnalysisRequest::Static { load_case, .. }) => run
-                    .installed(load_case)
-                    .map(|r| AnalysisResult::Static(r.result.clone()))
-                    .map_err(AnalysisFailure::new),
-                (None, Some(run), _) => {
-                    let d = dynamic.get_or_insert_with(|| nonlinear::dynamic_basis(model, run));
-                    match d {
-                        Ok((s, _)) => run_on(s, req),
-                        Err(e) => Err(AnalysisFailure::new(format!(
-                            "no support state for the dynamic analysis: {e}"
-                        ))),
-                    }
-                }
-            };
-            let seconds = started.elapsed().as_secs_f64();
-            timing.push((format!("analysis '{}'", req.name()), seconds));
-            slots.push(Some(AnalysisOutcome {
-                name: req.name().to_string(),
-                seconds,
-                result,
-            }));
-            lines.push(timing);
-            progress.end();
+            let outcome = (!deferred(req)).then(|| run_request(i, req, &mut statics, &mut timing));
+            slots.push((outcome, timing));
         }
     });
     if let Some(solved) = joint.into_inner() {
@@ -205,35 +209,10 @@ pub fn run_with_progress(
     }
     // the static analyses that waited for the joint solve (or solve alone if it failed)
     let mut analyses = Vec::with_capacity(selected.len());
-    for ((i, req), (slot, mut timing)) in selected
-        .iter()
-        .enumerate()
-        .zip(slots.into_iter().zip(lines))
-    {
-        let outcome = match (slot, req) {
-            (Some(o), _) => o,
-            (None, AnalysisRequest::Static { load_case, .. }) => {
-                progress.begin(&format!("{} '{}'", kind_name(req), req.name()), total);
-                progress.advance(i as u64);
-                let batched = statics.result(model, load_case, &mut timing);
-                let started = Instant::now();
-                let result = match batched {
-                    Some(r) => r,
-                    None => match memory::check(model, req, memory_available) {
-                        Ok(()) => run_one(model, req),
-                        Err(e) => Err(AnalysisFailure::new(e)),
-                    },
-                };
-                let seconds = started.elapsed().as_secs_f64();
-                timing.push((format!("analysis '{}'", req.name()), seconds));
-                progress.end();
-                AnalysisOutcome {
-                    name: req.name().to_string(),
-                    seconds,
-                    result,
-                }
-            }
-            (None, _) => unreachable!("only static analyses wait for the joint solve"),
+    for (i, (req, (slot, mut timing))) in selected.iter().zip(slots).enumerate() {
+        let outcome = match slot {
+            Some(o) => o,
+            None => run_request(i, req, &mut statics, &mut timing),
         };
         timings.extend(timing);
         analyses.push(outcome);
@@ -334,6 +313,9 @@ pub fn dynamic_system(
     let s = built.as_ref().map_or(&model.structure, |b| &b.0.structure);
     Ok(modal::DynamicSystem::new(s, mass)?)
 }
+
+/// Timing lines: stage name, wall seconds.
+type Timings = Vec<(String, f64)>;
 
 /// One analysis request, solved.
 pub fn run_one(model: &Model, req: &AnalysisRequest) -> Result<AnalysisResult, AnalysisFailure> {
