@@ -118,6 +118,23 @@ fn put(dir: &Path, user: &[String], name: String, text: &str) -> std::io::Result
     Ok(p)
 }
 
+/// An analysis' tables as `<stem>_<table>.csv`, each through [`put`], in the given order.
+fn put_tables<const N: usize>(
+    dir: &Path,
+    user: &[String],
+    stem: &str,
+    tables: [(&str, String); N],
+) -> std::io::Result<Out> {
+    let files = tables
+        .into_iter()
+        .map(|(t, text)| put(dir, user, format!("{stem}_{t}.csv"), &text))
+        .collect::<std::io::Result<_>>()?;
+    Ok(Out {
+        files,
+        report: None,
+    })
+}
+
 /// Every file as a job, in the order of [`Written::files`]: the drawings and tables, the
 /// text report, report.html, the mode-shape CSVs, results.json.
 fn file_jobs<'a>(
@@ -171,18 +188,16 @@ fn file_jobs<'a>(
                 3,
                 Box::new(move || {
                     let (d, rc, ef) = crate::static_csv(s, r);
-                    let mut files = Vec::new();
-                    for (t, text) in [
-                        ("displacements", d),
-                        ("reactions", rc),
-                        ("element_forces", ef),
-                    ] {
-                        files.push(put(dir, user, format!("{stem}_{t}.csv"), &text)?);
-                    }
-                    Ok(Out {
-                        files,
-                        report: None,
-                    })
+                    put_tables(
+                        dir,
+                        user,
+                        &stem,
+                        [
+                            ("displacements", d),
+                            ("reactions", rc),
+                            ("element_forces", ef),
+                        ],
+                    )
                 }),
             ),
             AnalysisResult::Modal(r) => {
@@ -268,18 +283,16 @@ fn file_jobs<'a>(
                 3,
                 Box::new(move || {
                     let (dc, ec, rc) = crate::spectrum_csv(s, &r.result);
-                    let mut files = Vec::new();
-                    for (t, text) in [
-                        ("displacements", dc),
-                        ("element_forces", ec),
-                        ("reactions", rc),
-                    ] {
-                        files.push(put(dir, user, format!("{stem}_{t}.csv"), &text)?);
-                    }
-                    Ok(Out {
-                        files,
-                        report: None,
-                    })
+                    put_tables(
+                        dir,
+                        user,
+                        &stem,
+                        [
+                            ("displacements", dc),
+                            ("element_forces", ec),
+                            ("reactions", rc),
+                        ],
+                    )
                 }),
             ),
         }
